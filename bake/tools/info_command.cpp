@@ -1,0 +1,16 @@
+// breakwave-bake info
+#include <cstdio>
+
+#include "commands.hpp"
+
+namespace breakwave::bake_cli {
+
+void add_info_command(CLI::App& app, int& exit_code) {
+  CLI::App* cmd = app.add_subcommand("info", "(not built yet)");
+  cmd->callback([&exit_code] {
+    std::fprintf(stderr, "breakwave-bake info: not built yet\n");
+    exit_code = 2;
+  });
+}
+
+}  // namespace breakwave::bake_cli

@@ -1,0 +1,29 @@
+# breakwave::engine: optional GPU layer (OpenGL 3.3 core, SDL2 window or headless EGL).
+find_package(SDL2 REQUIRED)
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+find_package(CLI11 REQUIRED)
+
+file(GLOB BREAKWAVE_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(breakwave_engine ${BREAKWAVE_ENGINE_SOURCES})
+add_library(breakwave::engine ALIAS breakwave_engine)
+set_target_properties(breakwave_engine PROPERTIES OUTPUT_NAME breakwave_engine EXPORT_NAME engine)
+target_include_directories(breakwave_engine PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(breakwave_engine PUBLIC breakwave::runtime SDL2::SDL2 OpenGL::OpenGL OpenGL::EGL)
+breakwave_warnings(breakwave_engine)
+
+add_executable(breakwave-play tools/play_main.cpp)
+target_link_libraries(breakwave-play PRIVATE breakwave::engine CLI11::CLI11)
+breakwave_warnings(breakwave-play)
+
+add_executable(breakwave-bench tools/bench_main.cpp)
+target_link_libraries(breakwave-bench PRIVATE breakwave::engine CLI11::CLI11)
+breakwave_warnings(breakwave-bench)
+
+install(TARGETS breakwave_engine EXPORT breakwaveEngineTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT breakwaveEngineTargets NAMESPACE breakwave::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/breakwave)
+install(TARGETS breakwave-play breakwave-bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

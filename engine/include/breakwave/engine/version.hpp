@@ -1,0 +1,7 @@
+#pragma once
+
+namespace breakwave::engine {
+
+const char* version();
+
+}  // namespace breakwave::engine

@@ -1,0 +1,17 @@
+# breakwave::runtime: what a game links. glm + zstd only; no bake, no engine.
+file(GLOB BREAKWAVE_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(breakwave_runtime ${BREAKWAVE_RUNTIME_SOURCES})
+add_library(breakwave::runtime ALIAS breakwave_runtime)
+set_target_properties(breakwave_runtime PROPERTIES OUTPUT_NAME breakwave_runtime EXPORT_NAME runtime)
+target_include_directories(breakwave_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(breakwave_runtime PUBLIC glm::glm PRIVATE PkgConfig::ZSTD)
+target_compile_definitions(breakwave_runtime PUBLIC BREAKWAVE_VERSION="${PROJECT_VERSION}")
+breakwave_warnings(breakwave_runtime)
+
+install(TARGETS breakwave_runtime EXPORT breakwaveRuntimeTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT breakwaveRuntimeTargets NAMESPACE breakwave::
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/breakwave)

@@ -1,0 +1,104 @@
+// The wave asset: what the bake stores and playback reads. See docs/asset-format.md.
+//
+// AssetData is the plain, mutable description the bake fills in and the writer
+// serialises. Asset is the immutable, loaded form that any number of WaveInstances
+// share read-only on any threads.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "breakwave/status.hpp"
+
+namespace breakwave {
+
+struct Vec2f {
+  float x = 0, y = 0;
+  friend bool operator==(const Vec2f&, const Vec2f&) = default;
+};
+
+// A particle that may become spray (its n/n0 is below the largest threshold the runtime uses).
+struct SplashParticle {
+  uint32_t id = 0;           // stable across frames of the segment
+  float x = 0, y = 0;        // position [m]
+  float density_ratio = 0;   // n / n0
+  float speed = 0;           // |v| [m/s]
+  friend bool operator==(const SplashParticle&, const SplashParticle&) = default;
+};
+
+struct AssetMetadata {
+  std::string scene_name;
+  std::string units = "m";         // lengths in metres, times in seconds
+  double particle_spacing = 0;     // l0 [m]
+  double frame_interval = 0;       // time between stored frames [s]
+  Vec2f domain_min, domain_max;    // extents of the simulated flume [m]
+  double wavemaker_period = 0;     // [s]; 0 when the scene has no wavemaker
+  double wave_height = 0;          // representative wave height [m], for relative errors
+  uint32_t loop_start = 0;         // sa: index of the first stored frame in the recording
+  uint32_t loop_end = 0;           // sb: index one past the segment in the recording
+  double seam_error_max = 0;       // max outline jump at the wrap [m]
+  double seam_error_rms = 0;       // RMS outline jump at the wrap [m]
+  double frame_motion_rms = 0;     // typical RMS outline motion between stored frames [m]
+  std::string bake_settings;       // the scene and settings as TOML text
+  std::string tool_version;        // breakwave version that baked it
+  friend bool operator==(const AssetMetadata&, const AssetMetadata&) = default;
+};
+
+// One stored frame of the loop segment.
+struct AssetFrame {
+  std::vector<Vec2f> outline;             // top outline, paddle to shore; may overturn
+  std::vector<SplashParticle> splash;     // splash candidates, sorted by id
+  friend bool operator==(const AssetFrame&, const AssetFrame&) = default;
+};
+
+struct AssetData {
+  AssetMetadata meta;
+  std::vector<Vec2f> ground_profile;      // static ground / wall polyline
+  std::vector<AssetFrame> frames;         // frames of the loop segment, in order
+  friend bool operator==(const AssetData&, const AssetData&) = default;
+};
+
+// A view of one loaded frame; valid while the Asset lives.
+struct FrameView {
+  std::span<const Vec2f> outline;
+  std::span<const SplashParticle> splash;
+};
+
+class Asset {
+ public:
+  // Validates `data` (finite values, non-empty frames, a sane frame interval) and wraps it.
+  static Result<std::shared_ptr<const Asset>> from_data(AssetData data);
+  // Parses and validates a .bwave image. `name` appears in error messages.
+  static Result<std::shared_ptr<const Asset>> load_memory(std::span<const std::byte> bytes,
+                                                          const std::string& name = "<memory>");
+  static Result<std::shared_ptr<const Asset>> load_file(const std::string& path);
+
+  const AssetMetadata& metadata() const { return data_.meta; }
+  std::span<const Vec2f> ground_profile() const { return data_.ground_profile; }
+  size_t frame_count() const { return data_.frames.size(); }
+  FrameView frame(size_t i) const {
+    const AssetFrame& f = data_.frames[i];
+    return {f.outline, f.splash};
+  }
+  // Largest outline / splash count of any frame, for sizing buffers once.
+  size_t max_outline_vertices() const { return max_outline_; }
+  size_t max_splash_particles() const { return max_splash_; }
+  const AssetData& data() const { return data_; }
+
+ private:
+  explicit Asset(AssetData data);
+  AssetData data_;
+  size_t max_outline_ = 0;
+  size_t max_splash_ = 0;
+};
+
+// Serialises `data` as .bwave version 1. Identical input gives identical bytes.
+Result<std::vector<std::byte>> encode_asset(const AssetData& data);
+// Writes atomically: a temp file beside `path`, fsync, then rename. On any failure the
+// old file at `path` is untouched and no temp file is left behind.
+Status write_asset_file(const AssetData& data, const std::string& path);
+
+}  // namespace breakwave

@@ -1,0 +1,15 @@
+# Every executable answers --help and refuses unknown arguments with a non-zero exit.
+set(BREAKWAVE_TOOLS)
+if(TARGET breakwave-bake)
+  list(APPEND BREAKWAVE_TOOLS breakwave-bake)
+endif()
+if(TARGET breakwave-play)
+  list(APPEND BREAKWAVE_TOOLS breakwave-play breakwave-bench)
+endif()
+foreach(tool ${BREAKWAVE_TOOLS})
+  add_test(NAME cli.${tool}.help COMMAND ${tool} --help)
+  add_test(NAME cli.${tool}.unknown_argument COMMAND ${tool} --no-such-flag)
+  set_tests_properties(cli.${tool}.unknown_argument PROPERTIES
+    PASS_REGULAR_EXPRESSION "no-such-flag" LABELS unit)
+  set_tests_properties(cli.${tool}.help PROPERTIES PASS_REGULAR_EXPRESSION "Usage" LABELS unit)
+endforeach()
