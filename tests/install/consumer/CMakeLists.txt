@@ -1,0 +1,11 @@
+# A game's build: find the installed breakwave and link its runtime (and engine, if installed).
+cmake_minimum_required(VERSION 3.25)
+project(breakwave_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+find_package(breakwave REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE breakwave::runtime)
+if(TARGET breakwave::engine)
+  target_link_libraries(consumer PRIVATE breakwave::engine)
+  target_compile_definitions(consumer PRIVATE CONSUMER_HAS_ENGINE=1)
+endif()
