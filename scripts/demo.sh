@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Quick start, command 1: install what is missing, build, bake the default beach, play it
+# headless; writes out/beach.bwave, out/beach.png and out/bench.json, prints the summary.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/install-deps.sh
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+cmake --build build -j"$(nproc)"
+mkdir -p out
+./build/bake/breakwave-bake bake data/scenes/beach.toml -o out/beach.bwave
+./build/bake/breakwave-bake info out/beach.bwave
+./build/engine/breakwave-bench out/beach.bwave --frames 300 --lines 256 --size 1280x720 \
+  --png out/beach.png --json out/bench.json
+echo "demo: wrote out/beach.bwave, out/beach.png, out/bench.json"
