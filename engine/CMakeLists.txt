@@ -3,8 +3,17 @@ find_package(SDL2 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(CLI11 REQUIRED)
 
+# GLSL sources in shaders/ are embedded into the library as raw string literals.
+file(GLOB BREAKWAVE_SHADER_FILES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
+set(BREAKWAVE_SHADER_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/shader_sources.cpp)
+add_custom_command(OUTPUT ${BREAKWAVE_SHADER_CPP}
+  COMMAND ${CMAKE_COMMAND} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+          -DOUTPUT=${BREAKWAVE_SHADER_CPP} -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  DEPENDS ${BREAKWAVE_SHADER_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/cmake/embed_shaders.cmake
+  COMMENT "Embedding GLSL shaders")
+
 file(GLOB BREAKWAVE_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(breakwave_engine ${BREAKWAVE_ENGINE_SOURCES})
+add_library(breakwave_engine ${BREAKWAVE_ENGINE_SOURCES} ${BREAKWAVE_SHADER_CPP})
 add_library(breakwave::engine ALIAS breakwave_engine)
 set_target_properties(breakwave_engine PROPERTIES OUTPUT_NAME breakwave_engine EXPORT_NAME engine)
 target_include_directories(breakwave_engine PUBLIC

@@ -1,0 +1,95 @@
+// Renderer: draws a FrameGeometry (water surface, spray) over a ground mesh and a sky.
+//
+// Per frame: upload() copies the geometry into GPU buffers that are reused (they grow
+// only when a frame is larger than any before); draw() renders, one draw call per kind:
+//   1. ground, then sky behind it, into an offscreen scene target (colour + depth);
+//   2. that target is copied so the water can read it (screen-space refraction and the
+//      thickness of water for absorption);
+//   3. the water surface, with reflection from a procedural sky cube map made at
+//      create(), Schlick Fresnel, Beer-Lambert absorption, a sun glint and foam;
+//   4. spray as soft point sprites, alpha-blended, sized by distance.
+// The result stays in the renderer's framebuffer: read_pixels() or present().
+// A GL 3.3+ core context must be current on the calling thread for every call.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <span>
+
+#include <glm/glm.hpp>
+
+#include "breakwave/asset.hpp"
+#include "breakwave/engine/camera.hpp"
+#include "breakwave/engine/image.hpp"
+#include "breakwave/frame_geometry.hpp"
+#include "breakwave/status.hpp"
+
+namespace breakwave::engine {
+
+struct RendererSettings {
+  int width = 1280;
+  int height = 720;
+  int environment_size = 64;                     // texels per cube-map face
+  glm::vec3 sun_direction{0.35f, 0.55f, -0.76f}; // towards the sun; normalised at use
+  glm::vec3 sun_color{1.0f, 0.95f, 0.85f};
+  glm::vec3 ground_color{0.76f, 0.68f, 0.52f};   // sand
+  glm::vec3 water_absorption{2.2f, 0.6f, 0.35f}; // [1/m] per channel (red dies first)
+  glm::vec3 water_scatter_color{0.02f, 0.18f, 0.24f};
+  float refraction_scale = 0.06f;
+  float glint_power = 600.0f;
+  float max_point_size = 48.0f;                  // [px]
+  bool refraction = true;   // false: the lean path, no scene copy and no texture reads
+  bool spray = true;
+  bool wireframe = false;   // the water drawn as lines only
+  bool outlines = false;    // mesh edges over the shaded water
+};
+
+// The ground: the asset's 2D profile (x, y) extruded along z over [z_min, z_max].
+struct GroundDesc {
+  std::span<const Vec2f> profile;
+  float world_scale = 1.0f;  // profile lengths x lambda
+  float z_min = 0.0f, z_max = 1.0f;
+};
+
+// What the last upload()/draw() cost [ms] and drew.
+struct RenderTimings {
+  double upload_ms = 0;  // CPU time to copy the frame into GPU buffers
+  double draw_ms = 0;    // CPU time to issue the passes
+  double finish_ms = 0;  // glFinish after draw(): the GPU (or llvmpipe) catching up
+  uint32_t triangles = 0;
+  uint32_t sprites = 0;
+};
+
+class Renderer {
+ public:
+  static Result<std::unique_ptr<Renderer>> create(const RendererSettings& settings);
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  Status set_ground(const GroundDesc& ground);
+  // Resizes the offscreen targets (a window resize). Sizes must be >= 1.
+  Status resize(int width, int height);
+  RendererSettings& settings() { return settings_; }
+  const RendererSettings& settings() const { return settings_; }
+
+  void upload(const FrameGeometry& geometry);
+  void draw(const OrbitCamera& camera);
+  // Waits for the GPU and records finish_ms; call after draw() when timing.
+  void finish();
+  const RenderTimings& timings() const { return timings_; }
+
+  // Copies the last frame into `out` (top row first), resizing it on first use.
+  Status read_pixels(Image& out);
+  // Copies the last frame to the default framebuffer of the current context (a window).
+  void present(int window_width, int window_height);
+
+ private:
+  Renderer();
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  RendererSettings settings_;
+  RenderTimings timings_;
+};
+
+}  // namespace breakwave::engine

@@ -1,0 +1,65 @@
+#version 330 core
+// Water: Schlick-Fresnel blend of the sky's reflection and the refracted scene below,
+// the latter absorbed by the thickness of water the ray crosses; a sun glint; foam.
+in vec3 v_world;
+in vec3 v_normal;
+in float v_foam;
+uniform samplerCube u_sky;
+uniform sampler2D u_scene_color;   // sky + ground, rendered before the water
+uniform sampler2D u_scene_depth;
+uniform mat4 u_view;
+uniform vec3 u_eye;
+uniform vec3 u_sun_dir;
+uniform vec3 u_sun_color;
+uniform vec2 u_inv_viewport;
+uniform vec2 u_depth_params;       // (near, far) of the perspective projection
+uniform vec3 u_absorption;         // per-channel extinction [1/m]: red dies first
+uniform vec3 u_scatter_color;      // colour of deep water, what replaces absorbed light
+uniform float u_refraction_scale;  // screen-space offset per unit normal tilt per metre
+uniform float u_glint_power;
+uniform int u_refraction;          // 0: lean path, no scene textures are read
+out vec4 o_color;
+
+const float kF0 = 0.02;  // reflectance at normal incidence for water, ((1.33 - 1) / (1.33 + 1))^2
+
+// Window-space depth in [0, 1] to the positive view-space distance along -z.
+float linear_depth(float d) {
+  float n = u_depth_params.x, f = u_depth_params.y;
+  return n * f / (f - d * (f - n));
+}
+
+void main() {
+  vec3 n = normalize(v_normal);
+  vec3 v = normalize(u_eye - v_world);
+  if (dot(n, v) < 0.0) n = -n;  // the inside of an overturning lip faces the camera
+  float cos_theta = clamp(dot(n, v), 0.0, 1.0);
+  float fresnel = kF0 + (1.0 - kF0) * pow(1.0 - cos_theta, 5.0);  // Schlick 1994
+  vec3 r = reflect(-v, n);
+  vec3 reflected = texture(u_sky, r).rgb;
+
+  vec3 refracted;
+  if (u_refraction != 0) {
+    vec2 uv = gl_FragCoord.xy * u_inv_viewport;
+    float surface = linear_depth(gl_FragCoord.z);
+    float behind = linear_depth(texture(u_scene_depth, uv).r);
+    // Bend the lookup by the view-space tilt of the normal, more through thicker water.
+    vec2 tilt = (mat3(u_view) * n).xy;
+    vec2 uv_bent = uv - tilt * u_refraction_scale * min(behind - surface, 1.0) / surface;
+    float behind_bent = linear_depth(texture(u_scene_depth, uv_bent).r);
+    if (behind_bent < surface) {  // the bent ray hit something in front of the water
+      uv_bent = uv;
+      behind_bent = behind;
+    }
+    float thickness = max(behind_bent - surface, 0.0);
+    vec3 transmittance = exp(-u_absorption * thickness);  // Beer-Lambert
+    refracted = mix(u_scatter_color, texture(u_scene_color, uv_bent).rgb, transmittance);
+  } else {
+    refracted = u_scatter_color;
+  }
+
+  vec3 color = mix(refracted, reflected, fresnel);
+  float glint = pow(max(dot(r, u_sun_dir), 0.0), u_glint_power);
+  color += u_sun_color * glint * 3.0 * (1.0 - v_foam);
+  color = mix(color, vec3(0.92, 0.95, 0.97) * (0.55 + 0.45 * max(n.y, 0.0)), clamp(v_foam, 0.0, 1.0));
+  o_color = vec4(color, 1.0);
+}
