@@ -101,4 +101,25 @@ Result<std::vector<std::byte>> encode_asset(const AssetData& data);
 // old file at `path` is untouched and no temp file is left behind.
 Status write_asset_file(const AssetData& data, const std::string& path);
 
+// How a .bwave image is laid out, for tools such as `breakwave-bake info`. Checks the
+// container and the frame index (not the frame contents; load_memory does that).
+struct AssetSectionInfo {
+  std::string kind;        // "META", "GRND", "FIDX", "FDAT", or an unknown kind
+  uint64_t offset = 0;     // [bytes] from the start of the file
+  uint64_t size = 0;       // [bytes]
+  bool required = false;   // a reader that does not know it must refuse the file
+  bool known = false;      // this reader understands it
+};
+struct AssetFileLayout {
+  uint16_t version_major = 0, version_minor = 0;
+  uint64_t file_size = 0;
+  std::vector<AssetSectionInfo> sections;
+  uint32_t frames_per_chunk = 0, chunk_count = 0;
+  double quantization_step = 0;          // [m]; coordinates are within half of it
+  uint64_t frame_data_raw_bytes = 0;     // delta-coded frame data before zstd
+  uint64_t frame_data_stored_bytes = 0;  // after zstd
+};
+Result<AssetFileLayout> describe_asset_file(std::span<const std::byte> bytes,
+                                            const std::string& name = "<memory>");
+
 }  // namespace breakwave

@@ -1,0 +1,17 @@
+# Runs CMD (a ;-list); passes only if it exits non-zero and prints exactly one line,
+# on stderr, that matches EXPECT.
+execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(rc EQUAL 0)
+  message(FATAL_ERROR "expected a non-zero exit from ${CMD}, got 0\n${out}${err}")
+endif()
+if(NOT out STREQUAL "")
+  message(FATAL_ERROR "expected nothing on stdout from ${CMD}, got:\n${out}")
+endif()
+string(REGEX MATCHALL "\n" newlines "${err}")
+list(LENGTH newlines lines)
+if(NOT lines EQUAL 1)
+  message(FATAL_ERROR "expected one line on stderr from ${CMD}, got ${lines}:\n${err}")
+endif()
+if(NOT err MATCHES "${EXPECT}")
+  message(FATAL_ERROR "stderr of ${CMD} does not match '${EXPECT}':\n${err}")
+endif()
