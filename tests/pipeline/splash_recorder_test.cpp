@@ -1,0 +1,176 @@
+// Splash-candidate selection and the fixed-rate recorder.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "breakwave/bake/pipeline/recorder.hpp"
+#include "breakwave/bake/pipeline/splash.hpp"
+#include "synthetic.hpp"
+
+namespace breakwave::bake {
+namespace {
+
+using testing::add_particle;
+
+TEST(Splash, SelectsLowDensityFluidSortedById) {
+  ParticleFrame f;
+  f.l0 = 0.02;
+  add_particle(f, ParticleType::fluid, 0, 0, 0, 0, 1.0f);      // bulk
+  add_particle(f, ParticleType::fluid, 1, 2, 3, 4, 0.5f);      // spray
+  add_particle(f, ParticleType::wall, 0, 0, 0, 0, 0.1f);       // wall: never spray
+  add_particle(f, ParticleType::fluid, 5, 6, -1, 0, 0.799f);   // just below the threshold
+  add_particle(f, ParticleType::fluid, 5, 6, 0, 0, 0.8f);      // at it: not below
+  add_particle(f, ParticleType::dummy, 0, 0, 0, 0, 0.0f);
+  f.id = {40, 30, 20, 10, 5, 1};  // solver order need not be id order
+
+  std::vector<SplashParticle> out;
+  ASSERT_TRUE(select_splash(f, {}, out).ok());
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_EQ(out[0], (SplashParticle{10, 5, 6, 0.799f, 1}));
+  EXPECT_EQ(out[1], (SplashParticle{30, 1, 2, 0.5f, 5}));
+
+  SplashSettings strict;
+  strict.max_density_ratio = 0.6f;
+  ASSERT_TRUE(select_splash(f, strict, out).ok());
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].id, 30u);
+}
+
+TEST(Splash, BadInput) {
+  ParticleFrame f;
+  add_particle(f, ParticleType::fluid, 0, 0, 0, 0, 0.5f);
+  add_particle(f, ParticleType::fluid, 1, 0, 0, 0, 0.5f);
+  std::vector<SplashParticle> out;
+  ParticleFrame nan = f;
+  nan.vx[1] = NAN;
+  Status s = select_splash(nan, {}, out);
+  EXPECT_EQ(s.code(), StatusCode::invalid_argument);
+  EXPECT_NE(s.message().find("particle 1"), std::string::npos) << s.message();
+  EXPECT_TRUE(out.empty());
+
+  ParticleFrame twice = f;
+  twice.id[1] = 0;
+  EXPECT_NE(select_splash(twice, {}, out).message().find("twice"), std::string::npos);
+
+  SplashSettings zero;
+  zero.max_density_ratio = 0;
+  EXPECT_FALSE(select_splash(f, zero, out).ok());
+  ParticleFrame ragged = f;
+  ragged.density_ratio.pop_back();
+  EXPECT_FALSE(select_splash(ragged, {}, out).ok());
+}
+
+// A fake simulation: a block of water whose particles drift right; one spray particle.
+class DriftingBlock : public ParticleSource {
+ public:
+  explicit DriftingBlock(double dt) : dt_(dt) {
+    frame_.l0 = 0.02;
+    testing::fill_fluid(frame_, 0, 0.5, 0, 0.2, [](double, double) { return true; });
+    add_particle(frame_, ParticleType::fluid, 0.25, 0.6, 0, 2, 0.3f);
+  }
+  void step() {
+    ++steps_;
+    for (float& x : frame_.x) x += 0.001f;
+  }
+  double time() const override { return static_cast<double>(steps_) * dt_; }
+  void capture(ParticleFrame& out) const override {
+    out = frame_;
+    out.time = time();
+    out.wavemaker_phase = 2.0 * time();
+  }
+
+ private:
+  double dt_;
+  long long steps_ = 0;
+  ParticleFrame frame_;
+};
+
+TEST(Recorder, StoresFramesAtTheInterval) {
+  RecorderSettings settings;
+  settings.start_time = 0.1;
+  settings.frame_interval = 1.0 / 120;
+  Recorder rec(settings);
+  const double dt = 0.0007;
+  DriftingBlock sim(dt);
+  int stored = 0;
+  while (sim.time() < 1.0) {
+    sim.step();
+    auto r = rec.observe(sim);
+    ASSERT_TRUE(r.ok()) << r.status().message();
+    stored += r.value();
+  }
+  // Due times 0.1, 0.1 + 1/120, ... below the last step's time.
+  const int expected = static_cast<int>(std::floor((sim.time() - 0.1) * 120)) + 1;
+  EXPECT_EQ(stored, expected);
+  const Recording& r = rec.recording();
+  ASSERT_EQ(r.frames.size(), static_cast<size_t>(expected));
+  EXPECT_DOUBLE_EQ(r.l0, 0.02);
+  EXPECT_DOUBLE_EQ(r.frame_interval, 1.0 / 120);
+  for (size_t k = 0; k < r.frames.size(); ++k) {
+    const double due = 0.1 + static_cast<double>(k) / 120;
+    EXPECT_GE(r.frames[k].time, due - 1e-9);    // the first step at or after the due time
+    EXPECT_LT(r.frames[k].time, due + dt);
+    EXPECT_DOUBLE_EQ(r.frames[k].wavemaker_phase, 2.0 * r.frames[k].time);
+    EXPECT_FALSE(r.frames[k].outline.empty());
+    ASSERT_EQ(r.frames[k].splash.size(), 1u);   // the spray particle, not the bulk
+    EXPECT_FLOAT_EQ(r.frames[k].splash[0].speed, 2.0f);
+  }
+  EXPECT_TRUE(r.particles.empty());  // raw frames only on request
+  // The block drifts right: so does its outline.
+  EXPECT_GT(r.frames.back().outline.front().x, r.frames.front().outline.front().x + 0.5f);
+}
+
+TEST(Recorder, KeepsRawFramesAndStopsWhenFull) {
+  RecorderSettings settings;
+  settings.frame_interval = 0.01;
+  settings.max_frames = 5;
+  settings.keep_particles = true;
+  Recorder rec(settings);
+  DriftingBlock sim(0.001);
+  for (int k = 0; k < 200; ++k) {
+    sim.step();
+    ASSERT_TRUE(rec.observe(sim).ok());
+  }
+  EXPECT_TRUE(rec.full());
+  Recording r = rec.take();
+  ASSERT_EQ(r.frames.size(), 5u);
+  ASSERT_EQ(r.particles.size(), 5u);
+  EXPECT_DOUBLE_EQ(r.particles[2].time, r.frames[2].time);
+}
+
+TEST(Recorder, RefusesStepsLongerThanTheInterval) {
+  RecorderSettings settings;
+  settings.frame_interval = 0.01;
+  Recorder rec(settings);
+  DriftingBlock sim(0.025);
+  sim.step();
+  ASSERT_TRUE(rec.observe(sim).ok());  // the first frame sets off the schedule
+  sim.step();
+  auto r = rec.observe(sim);
+  EXPECT_EQ(r.status().code(), StatusCode::invalid_argument);
+  EXPECT_NE(r.status().message().find("frame_interval"), std::string::npos) << r.status().message();
+  EXPECT_EQ(rec.frame_count(), 1u);
+}
+
+TEST(Recorder, ReportsTheFrameThatFailed) {
+  RecorderSettings settings;
+  Recorder rec(settings);
+  ParticleFrame f;
+  f.l0 = 0.02;
+  add_particle(f, ParticleType::fluid, 0, 0);
+  ASSERT_TRUE(rec.record(f).ok());
+  f.time = 0.5;
+  f.x[0] = INFINITY;
+  Status s = rec.record(f);
+  EXPECT_EQ(s.code(), StatusCode::invalid_argument);
+  EXPECT_NE(s.message().find("frame 1 (t = 0.5"), std::string::npos) << s.message();
+  EXPECT_EQ(rec.frame_count(), 1u);
+
+  RecorderSettings no_rate;
+  no_rate.frame_interval = 0;
+  Recorder bad(no_rate);
+  EXPECT_FALSE(bad.record(f).ok());
+}
+
+}  // namespace
+}  // namespace breakwave::bake
