@@ -1,0 +1,8 @@
+# Runtime unit tests (label unit) and the runtime benchmark.
+add_library(breakwave_runtime_synthetic STATIC synthetic_asset.cpp)
+target_link_libraries(breakwave_runtime_synthetic PUBLIC breakwave::runtime)
+breakwave_warnings(breakwave_runtime_synthetic)
+
+breakwave_test(runtime_noise_test SOURCES noise_test.cpp LIBS breakwave::runtime LABELS unit)
+breakwave_test(runtime_line_sampler_test SOURCES line_sampler_test.cpp LIBS breakwave::runtime LABELS unit)
+breakwave_test(runtime_tiling_test SOURCES tiling_test.cpp LIBS breakwave::runtime LABELS unit)

@@ -1,0 +1,113 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+
+#include "breakwave/line_sampler.hpp"
+
+namespace breakwave {
+namespace {
+
+LineSampler make(uint32_t lines, double ds, uint32_t dk, uint32_t frames = 400, uint32_t T = 1024) {
+  LineSamplerSettings s;
+  s.lines = lines;
+  s.ds = ds;
+  s.dk = dk;
+  s.frames = frames;
+  s.noise.table_length = T;
+  s.seed = 3;
+  auto r = LineSampler::create(s);
+  EXPECT_TRUE(r.ok()) << r.status().message();
+  return std::move(r).value();
+}
+
+TEST(LineSampler, RoundingErrorIsCarriedNotAccumulated) {
+  const double ds = 0.537;
+  LineSampler s = make(6, ds, 20);
+  std::vector<long double> exact(6, 0.0L);
+  for (uint64_t i = 0; i < 1000000; ++i) {
+    for (uint32_t k = 0; k < 6; ++k) exact[k] += (long double)ds * s.noise().value(s.row(k, i), i);
+    s.step();
+  }
+  for (uint32_t k = 0; k < 6; ++k) {
+    const long double diff = exact[k] - (long double)s.steps(k);
+    EXPECT_GE(diff, -1e-6L) << k;
+    EXPECT_LT(diff, 1.0L) << k;
+    EXPECT_EQ(s.frame(k), uint32_t(s.steps(k) % 400)) << "s wraps inside the segment";
+  }
+}
+
+TEST(LineSampler, DkStepsVisitEveryRowAndEqualiseTheMeanRate) {
+  const double ds = 0.75;
+  const uint32_t lines = 10, dk = 20, T = 256;
+  LineSampler s = make(lines, ds, dk, 400, T);
+  const uint32_t K = s.noise().rows();
+  ASSERT_EQ(K, noise_rows_for(lines, dk));
+  ASSERT_EQ(std::gcd(K, dk), 1u);
+  std::vector<std::vector<int>> visited(lines, std::vector<int>(K, 0));
+  const uint64_t cycle = uint64_t(K) * T;
+  for (uint64_t i = 0; i < cycle; ++i) {
+    if (i % T == 0)
+      for (uint32_t k = 0; k < lines; ++k) ++visited[k][s.row(k, i)];
+    s.step();
+  }
+  for (uint32_t k = 0; k < lines; ++k) {
+    for (uint32_t r = 0; r < K; ++r) EXPECT_EQ(visited[k][r], 1) << "line " << k << " row " << r;
+    const double rate = (double(s.steps(k)) + s.carry(k)) / double(cycle);
+    EXPECT_NEAR(rate, ds, 1e-9 * ds) << "line " << k;
+  }
+}
+
+// Largest phase spread between lines (whole stored frames) up to each checkpoint.
+std::vector<int64_t> sway(uint32_t dk, const std::vector<uint64_t>& checkpoints) {
+  LineSampler s = make(8, 0.5, dk);
+  std::vector<int64_t> out;
+  int64_t worst = 0;
+  uint64_t i = 0;
+  for (uint64_t cp : checkpoints) {
+    for (; i < cp; ++i) {
+      s.step();
+      if (i % 64 == 0) {
+        int64_t lo = s.steps(0), hi = lo;
+        for (uint32_t k = 1; k < 8; ++k) { lo = std::min(lo, s.steps(k)); hi = std::max(hi, s.steps(k)); }
+        worst = std::max(worst, hi - lo);
+      }
+    }
+    out.push_back(worst);
+  }
+  return out;
+}
+
+TEST(LineSampler, SwayStaysBoundedWithDkCyclingAndGrowsWithout) {
+  const std::vector<uint64_t> cps = {1000000, 3000000, 10000000};
+  const std::vector<int64_t> with = sway(20, cps), without = sway(0, cps);
+  std::printf("phase spread [stored frames] after 1e6 / 3e6 / 1e7 ticks: dk=20: %lld %lld %lld;"
+              " dk=0: %lld %lld %lld\n",
+              (long long)with[0], (long long)with[1], (long long)with[2], (long long)without[0],
+              (long long)without[1], (long long)without[2]);
+  EXPECT_LE(with[2], 2 * with[0] + 2) << "bounded with dk";
+  EXPECT_GE(without[2], 5 * without[0]) << "grows without dk";
+  EXPECT_GT(without[2], 10 * with[2]);
+}
+
+TEST(LineSampler, ExtremeRates) {
+  LineSampler slow = make(3, 1e-9, 20);
+  slow.step(100000);
+  for (uint32_t k = 0; k < 3; ++k) EXPECT_EQ(slow.frame(k), 0u);
+  LineSampler fast = make(3, 12345.5, 20, 2);  // far beyond a 2-frame segment
+  fast.step(1000);
+  for (uint32_t k = 0; k < 3; ++k) EXPECT_LT(fast.frame(k), 2u);
+  LineSamplerSettings bad;
+  bad.ds = -1;
+  EXPECT_FALSE(LineSampler::create(bad).ok());
+  bad.ds = std::nan("");
+  EXPECT_FALSE(LineSampler::create(bad).ok());
+  bad = {};
+  bad.lines = 0;
+  EXPECT_FALSE(LineSampler::create(bad).ok());
+}
+
+}  // namespace
+}  // namespace breakwave
