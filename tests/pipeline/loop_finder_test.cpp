@@ -155,6 +155,30 @@ TEST(OutlineProfile, TopAndLowUnderAnOverturn) {
   EXPECT_FLOAT_EQ(top[8], 0.5f);  // x = 4: the shore end
 }
 
+// Vertices exactly on sample positions (a grid outline sampled at half the cell) are
+// neither dropped nor taken from the ends, whatever the float rounding of x0 + i dx.
+TEST(OutlineProfile, SamplesOnVerticesAreNotDropped) {
+  std::vector<Vec2f> line;
+  for (int i = 0; i <= 150; ++i) line.push_back({0.02f * static_cast<float>(i), 0.2f + 0.001f * static_cast<float>(i)});
+  const size_t n = 261;
+  std::vector<float> top(n), low(n);
+  const ProfileSampling sampling{0.2f, 0.01f};
+  sample_profile(line, sampling, top, low);
+  for (size_t i = 0; i < n; ++i) {
+    const float x = sampling.x0 + static_cast<float>(i) * sampling.dx;
+    EXPECT_NEAR(top[i], 0.2f + 0.05f * x, 1e-5) << "x = " << x;
+    EXPECT_NEAR(low[i], top[i], 1e-6);
+  }
+}
+
+TEST(OutlineProfile, VerticalStepCountsBothEnds) {
+  const std::vector<Vec2f> step{{0, 1}, {1, 1}, {1, 3}, {2, 3}};
+  std::vector<float> top(3), low(3);
+  sample_profile(step, {0.0f, 1.0f}, top, low);
+  EXPECT_FLOAT_EQ(top[1], 3);
+  EXPECT_FLOAT_EQ(low[1], 1);
+}
+
 TEST(OutlineProfile, BeyondTheEndsTakesTheEndHeights) {
   const std::vector<Vec2f> line{{1, 1}, {2, 3}};
   std::vector<float> top(5), low(5);

@@ -20,22 +20,30 @@ void sample_profile(std::span<const Vec2f> outline, ProfileSampling sampling, st
   const auto max_index = static_cast<float>(n - 1);
   for (size_t k = 0; k + 1 < outline.size(); ++k) {
     const Vec2f a = outline[k], b = outline[k + 1];
-    if (a.x == b.x) continue;  // vertical: its ends are covered by the neighbouring segments
+    if (a.x == b.x) {  // vertical: counts only where it stands on a sample
+      const float u = (a.x - sampling.x0) * inv, f = std::round(u);
+      if (std::abs(u - f) < 1e-3f && f >= 0 && f <= max_index) {
+        const auto i = static_cast<size_t>(f);
+        top[i] = std::max({top[i], a.y, b.y});
+        low[i] = std::min({low[i], a.y, b.y});
+      }
+      continue;
+    }
     const float lo_x = std::min(a.x, b.x), hi_x = std::max(a.x, b.x);
-    // Samples in [lo_x, hi_x): half-open so a shared vertex is counted once.
+    // Samples in [lo_x, hi_x]; a shared vertex may be counted by both its segments, which
+    // max/min do not mind, while recomputing x from the index could drop it to rounding.
     const float first = std::max(0.0f, std::ceil((lo_x - sampling.x0) * inv));
-    const float last = std::min(max_index, std::ceil((hi_x - sampling.x0) * inv) - 1);
+    const float last = std::min(max_index, std::floor((hi_x - sampling.x0) * inv));
     const float slope = (b.y - a.y) / (b.x - a.x);
     for (float f = first; f <= last; f += 1.0f) {
       const auto i = static_cast<size_t>(f);
-      const float x = sampling.x0 + f * sampling.dx;
-      if (x < lo_x || x >= hi_x) continue;  // rounding at the ends
+      const float x = std::clamp(sampling.x0 + f * sampling.dx, lo_x, hi_x);
       const float y = a.y + slope * (x - a.x);
       top[i] = std::max(top[i], y);
       low[i] = std::min(low[i], y);
     }
   }
-  // Samples no segment reached lie beyond the outline's extent (or at its last x).
+  // Samples no segment reached lie beyond the outline's extent.
   float x_min = outline.front().x, x_max = outline.front().x;
   Vec2f left = outline.front(), right = outline.front();
   for (const Vec2f& p : outline) {
