@@ -1,0 +1,36 @@
+// Cell-grid neighbour search: a uniform grid of cells of size `radius`, and a flat
+// (CSR) neighbour list built once per step phase.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+namespace breakwave::bake::mps {
+
+struct NeighbourList {
+  std::vector<std::int32_t> offset;  // size N+1: neighbours of i are index[offset[i]..offset[i+1])
+  std::vector<std::int32_t> index;   // neighbour j (never i itself), all with r < radius
+};
+
+class NeighbourGrid {
+ public:
+  // Builds the list of all pairs closer than `radius`. Buffers are reused between calls.
+  void build(const std::vector<double>& x, const std::vector<double>& y, double radius,
+             NeighbourList& out);
+
+  // Order of the particles by cell (row-major), for reordering memory by locality.
+  void cell_order(const std::vector<double>& x, const std::vector<double>& y, double radius,
+                  std::vector<std::int32_t>& order);
+
+ private:
+  void bin(const std::vector<double>& x, const std::vector<double>& y, double radius);
+
+  double min_x_ = 0.0, min_y_ = 0.0, cell_ = 1.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::int32_t> cell_of_;      // cell of each particle
+  std::vector<std::int32_t> cell_start_;   // size cells+1
+  std::vector<std::int32_t> sorted_;       // particles grouped by cell
+  std::vector<std::int32_t> count_;        // per-particle neighbour counts (pass 1)
+};
+
+}  // namespace breakwave::bake::mps

@@ -1,0 +1,93 @@
+// The 2D semi-implicit MPS solver (Koshizuka & Oka 1996). One step reads like the method:
+// explicit viscosity + gravity, collision, number density, free surface, pressure Poisson
+// equation, pressure gradient with the local minimum pressure, velocity/position correction.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "breakwave/bake/mps/kernel.hpp"
+#include "breakwave/bake/mps/neighbour_grid.hpp"
+#include "breakwave/bake/mps/particles.hpp"
+#include "breakwave/bake/mps/solver_settings.hpp"
+#include "breakwave/bake/mps/wall_motion.hpp"
+#include "breakwave/status.hpp"
+
+namespace breakwave::bake::mps {
+
+class PressureSolver;
+
+struct StepStats {
+  double dt = 0.0;
+  double courant = 0.0;       // u_max dt / l0 of this step
+  int poisson_iterations = 0;
+  double poisson_error = 0.0;  // relative residual reached
+  int collisions = 0;
+  int surface_particles = 0;
+};
+
+class Solver {
+ public:
+  // Validates the settings and the particles; fails on an empty fluid or bad settings.
+  static Result<std::unique_ptr<Solver>> create(const SolverSettings& settings, Particles particles,
+                                                std::vector<PistonMotion> motions = {});
+  ~Solver();
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  // Advances one time step. On failure (NaN/Inf, Poisson not converged, a particle
+  // out of the domain) returns a status naming the step, the time and the particle;
+  // the state is then unusable.
+  Status step();
+
+  const Particles& particles() const { return particles_; }
+  // Number density of particle i divided by n0 (after the last step).
+  double density_ratio(std::size_t i) const { return particles_.n[i] / lattice_.n0_density; }
+  bool is_free_surface(std::size_t i) const { return surface_[i] != 0; }
+  double time() const { return time_; }
+  std::int64_t step_count() const { return step_count_; }
+  const StepStats& last_step() const { return last_; }
+  double max_courant() const { return max_courant_; }
+  const SolverSettings& settings() const { return settings_; }
+  const LatticeConstants& lattice() const { return lattice_; }
+  std::size_t fluid_count() const { return fluid_count_; }
+
+ private:
+  Solver(const SolverSettings& settings, Particles particles, std::vector<PistonMotion> motions);
+
+  double choose_dt() const;
+  void move_walls(double t_next);
+  void explicit_forces(double dt);
+  int collide(double dt);
+  void pair_geometry();
+  void number_density();
+  void mark_free_surface();
+  Status solve_pressure(double dt);
+  void correct_velocity(double dt);
+  Status check_state() const;
+  void reorder();
+  std::string where(std::size_t i) const;
+
+  SolverSettings settings_;
+  Particles particles_;
+  std::vector<PistonMotion> motions_;
+  LatticeConstants lattice_;
+  NeighbourGrid grid_;
+  NeighbourList neighbours_;
+  std::unique_ptr<PressureSolver> pressure_;
+  std::vector<double> ax_, ay_, dvx_, dvy_;  // scratch, sized once
+  // Per neighbour pair at the post-collision positions: w(re_density), w(re_laplacian),
+  // and (r_j - r_i) w(re_density) / r^2 for the gradient and divergence models.
+  std::vector<double> pair_wn_, pair_wl_, pair_gx_, pair_gy_;
+  std::vector<std::uint8_t> surface_;
+  std::vector<std::int32_t> order_;
+  std::size_t fluid_count_ = 0;
+  double time_ = 0.0;
+  std::int64_t step_count_ = 0;
+  double max_courant_ = 0.0;
+  StepStats last_;
+};
+
+}  // namespace breakwave::bake::mps

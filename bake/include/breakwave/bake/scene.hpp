@@ -1,0 +1,76 @@
+// A flume scene: geometry (tank, water boxes, solid boxes, slopes as polylines, an optional
+// piston wavemaker), physics, time and solver settings, read from TOML. Overrides
+// "key=value" (dotted keys, e.g. "solver.tolerance=1e-8") apply before validation, so a
+// preset file plus `--set` gives every variant. Every scene key is checked: an unknown key
+// or an out-of-range value is an error naming the key and its line.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "breakwave/bake/mps/particles.hpp"
+#include "breakwave/bake/mps/solver.hpp"
+#include "breakwave/bake/mps/solver_settings.hpp"
+#include "breakwave/bake/mps/wall_motion.hpp"
+#include "breakwave/status.hpp"
+
+namespace breakwave::bake {
+
+struct Box {
+  double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
+  bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
+};
+
+// Solid below a polyline (x strictly increasing), over the polyline's x range: a beach
+// slope, a step, a reef.
+struct Slope {
+  std::vector<double> x, y;
+  bool below(double px, double py) const;
+};
+
+// The tank interior is [0, width] x [0, height]; walls and floor lie outside it.
+struct Tank {
+  double width = 1.0, height = 1.0;
+  int wall_layers = 2, dummy_layers = 2;
+};
+
+// A piston paddle replacing the tank's left wall, its face at x at rest.
+struct Wavemaker {
+  double x = 0.0;
+  mps::PistonMotion motion;
+};
+
+struct Scene {
+  std::string name;
+  std::string source;  // file the scene came from
+  mps::SolverSettings solver;
+  double end_time = 1.0;         // [s]
+  double output_interval = 0.05; // [s] between snapshots
+  double spin_up = 0.0;          // [s] simulated before the first snapshot
+  Tank tank;
+  std::vector<Box> fluid;        // water boxes (minus solids)
+  std::vector<Box> obstacles;    // solid boxes inside the tank
+  std::vector<Slope> slopes;
+  std::optional<Wavemaker> wavemaker;
+};
+
+// Reads a scene file; `overrides` are "dotted.key=value" with a TOML value (a bare word
+// is taken as a string).
+Result<Scene> load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Result<Scene> parse_scene(std::string_view text, const std::string& source_name,
+                          const std::vector<std::string>& overrides = {});
+
+struct SceneParticles {
+  mps::Particles particles;
+  std::vector<mps::PistonMotion> motions;
+};
+
+// Places fluid, wall and dummy particles on the lattice of spacing l0.
+Result<SceneParticles> build_particles(const Scene& scene);
+// build_particles + Solver::create, with the domain box set around the tank.
+Result<std::unique_ptr<mps::Solver>> make_solver(const Scene& scene);
+
+}  // namespace breakwave::bake

@@ -1,0 +1,135 @@
+// Solver construction, validation, time-step choice, failure checks and reordering.
+#include "breakwave/bake/mps/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "breakwave/bake/mps/pressure_solver.hpp"
+
+namespace breakwave::bake::mps {
+namespace {
+
+Status bad(const std::string& what) { return {StatusCode::invalid_argument, "MPS solver: " + what}; }
+
+Status validate(const SolverSettings& s, const Particles& p, std::size_t motions) {
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!positive(s.l0)) return bad("l0 must be > 0");
+  if (!positive(s.rho)) return bad("rho must be > 0");
+  if (!(s.nu >= 0.0 && std::isfinite(s.nu))) return bad("nu must be >= 0");
+  if (!std::isfinite(s.gx) || !std::isfinite(s.gy)) return bad("gravity must be finite");
+  if (!(s.dt >= 0.0 && std::isfinite(s.dt))) return bad("dt must be >= 0");
+  if (s.dt == 0.0 && !(positive(s.courant) && positive(s.dt_max))) return bad("CFL stepping needs courant > 0 and dt_max > 0");
+  if (!(s.re_density > 1.0 && s.re_density <= 5.0)) return bad("re_density must be in (1, 5] l0");
+  if (!(s.re_laplacian > 1.0 && s.re_laplacian <= 5.0)) return bad("re_laplacian must be in (1, 5] l0");
+  if (!(s.surface_beta > 0.0 && s.surface_beta < 1.0)) return bad("surface_beta must be in (0, 1)");
+  if (!(s.surface_neighbours >= 0.0 && s.surface_neighbours < 1.0)) return bad("surface_neighbours must be in [0, 1)");
+  if (!(s.relaxation >= 0.0 && s.relaxation <= 1.0)) return bad("relaxation must be in [0, 1]");
+  if (!(s.tolerance > 0.0 && s.tolerance < 1.0)) return bad("tolerance must be in (0, 1)");
+  if (s.max_iterations < 1) return bad("max_iterations must be >= 1");
+  if (!(s.collision_distance >= 0.0 && s.collision_distance < 1.0)) return bad("collision_distance must be in [0, 1) l0");
+  if (!(s.restitution >= 0.0 && s.restitution <= 1.0)) return bad("restitution must be in [0, 1]");
+  if (s.reorder_interval < 0) return bad("reorder_interval must be >= 0");
+  const std::size_t n = p.size();
+  if (p.type.size() != n || p.motion.size() != n || p.x.size() != n || p.y.size() != n || p.x0.size() != n ||
+      p.y0.size() != n || p.vx.size() != n || p.vy.size() != n || p.p.size() != n || p.n.size() != n)
+    return bad("particle arrays differ in length");
+  if (p.count(ParticleType::fluid) == 0) return bad("the scene has no fluid particles");
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i])) return bad("particle " + std::to_string(p.id[i]) + " has a non-finite position");
+    if (p.motion[i] != kStaticWall && (p.motion[i] < 0 || std::size_t(p.motion[i]) >= motions))
+      return bad("particle " + std::to_string(p.id[i]) + " refers to a missing wall motion");
+  }
+  return Status::Ok();
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Solver>> Solver::create(const SolverSettings& settings, Particles particles,
+                                               std::vector<PistonMotion> motions) {
+  if (Status s = validate(settings, particles, motions.size()); !s.ok()) return s;
+  return std::unique_ptr<Solver>(new Solver(settings, std::move(particles), std::move(motions)));
+}
+
+Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<PistonMotion> motions)
+    : settings_(settings),
+      particles_(std::move(particles)),
+      motions_(std::move(motions)),
+      lattice_(lattice_constants(settings.l0, settings.re_density, settings.re_laplacian)),
+      pressure_(std::make_unique<PressureSolver>()) {
+  const std::size_t n = particles_.size();
+  ax_.assign(n, 0.0);
+  ay_.assign(n, 0.0);
+  dvx_.assign(n, 0.0);
+  dvy_.assign(n, 0.0);
+  surface_.assign(n, 0);
+  fluid_count_ = particles_.count(ParticleType::fluid);
+  reorder();
+  pair_geometry();
+  number_density();
+  mark_free_surface();
+}
+
+Solver::~Solver() = default;
+
+double Solver::choose_dt() const {
+  if (settings_.dt > 0.0) return settings_.dt;
+  double vmax2 = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    vmax2 = std::max(vmax2, particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
+  const double vmax = std::sqrt(vmax2);
+  // Estimate the next velocity with one step of gravity, so a fluid at rest does not
+  // get a step too large to be stable once it starts to move.
+  const double g = std::hypot(settings_.gx, settings_.gy);
+  double dt = settings_.dt_max;
+  if (vmax + g * dt > 0.0) dt = std::min(dt, settings_.courant * settings_.l0 / (vmax + g * dt));
+  return dt;
+}
+
+std::string Solver::where(std::size_t i) const {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "step %lld, t = %.6f s, particle %d (%s) at (%.6g, %.6g) v = (%.6g, %.6g)",
+                static_cast<long long>(step_count_ + 1), time_, particles_.id[i],
+                particles_.type[i] == ParticleType::fluid ? "fluid" : "wall", particles_.x[i], particles_.y[i],
+                particles_.vx[i], particles_.vy[i]);
+  return buf;
+}
+
+Status Solver::check_state() const {
+  const Particles& p = particles_;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
+        !std::isfinite(p.p[i]))
+      return {StatusCode::internal, "MPS solver: non-finite value at " + where(i)};
+    if (p.x[i] < settings_.domain_min_x || p.x[i] > settings_.domain_max_x || p.y[i] < settings_.domain_min_y ||
+        p.y[i] > settings_.domain_max_y)
+      return {StatusCode::internal, "MPS solver: particle left the domain at " + where(i)};
+  }
+  return Status::Ok();
+}
+
+void Solver::reorder() {
+  const double radius = std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0;
+  grid_.cell_order(particles_.x, particles_.y, radius, order_);
+  auto permute = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t k = 0; k < order_.size(); ++k) v[k] = copy[static_cast<std::size_t>(order_[k])];
+  };
+  Particles& p = particles_;
+  permute(p.id);
+  permute(p.type);
+  permute(p.motion);
+  permute(p.x);
+  permute(p.y);
+  permute(p.x0);
+  permute(p.y0);
+  permute(p.vx);
+  permute(p.vy);
+  permute(p.p);
+  permute(p.n);
+  permute(surface_);
+  grid_.build(p.x, p.y, radius, neighbours_);
+}
+
+}  // namespace breakwave::bake::mps

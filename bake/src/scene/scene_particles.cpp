@@ -1,0 +1,114 @@
+// Places particles on the square lattice x = (i + 1/2) l0, y = (j + 1/2) l0, so that walls,
+// floor and fluid share one lattice and the initial number density is the lattice n0.
+// A lattice cell is "open" inside the tank and outside every solid; a solid cell becomes
+// a wall particle when its centre is within wall_layers l0 of an open cell centre, a dummy
+// particle within (wall_layers + dummy_layers) l0, and nothing further in.
+#include <cmath>
+
+#include "breakwave/bake/scene.hpp"
+
+namespace breakwave::bake {
+namespace {
+
+struct Lattice {
+  const Scene& scene;
+  double l0;
+  double left;  // left end of the open region (the tank wall, or behind the paddle's stroke)
+
+  bool in_solid_body(double x, double y) const {
+    for (const Box& b : scene.obstacles)
+      if (b.contains(x, y)) return true;
+    for (const Slope& s : scene.slopes)
+      if (s.below(x, y)) return true;
+    return false;
+  }
+  bool open(double x, double y) const {
+    return x > left && x < scene.tank.width && y > 0.0 && !in_solid_body(x, y);
+  }
+  // Distance in l0 from (x, y) to the nearest open cell centre, searching `reach` cells.
+  double depth(double x, double y, int reach) const {
+    double best = 1e30;
+    for (int dj = -reach; dj <= reach; ++dj)
+      for (int di = -reach; di <= reach; ++di) {
+        if (open(x + di * l0, y + dj * l0)) best = std::min(best, std::sqrt(double(di * di + dj * dj)));
+      }
+    return best;
+  }
+};
+
+}  // namespace
+
+Result<SceneParticles> build_particles(const Scene& scene) {
+  const double l0 = scene.solver.l0;
+  const Tank& tank = scene.tank;
+  const int layers = tank.wall_layers + tank.dummy_layers;
+  const double eps = 1e-6;
+  SceneParticles out;
+  double left = 0.0;
+  double paddle = 0.0;
+  if (scene.wavemaker) {
+    paddle = scene.wavemaker->x;
+    // The floor must reach under the paddle at its backmost position.
+    left = paddle - 0.5 * scene.wavemaker->motion.stroke - 2.0 * l0;
+    out.motions.push_back(scene.wavemaker->motion);
+  }
+  const Lattice lattice{scene, l0, left};
+  const long i_min = static_cast<long>(std::floor(left / l0)) - layers - 1;
+  const long i_max = static_cast<long>(std::ceil(tank.width / l0)) + layers + 1;
+  const long j_min = -layers - 1;
+  const long j_max = static_cast<long>(std::ceil(tank.height / l0));
+  const long cells = (i_max - i_min + 1) * (j_max - j_min + 1);
+  if (cells > 50'000'000L)
+    return Status(StatusCode::invalid_argument, scene.source + ": tank.width x tank.height needs " + std::to_string(cells) +
+                                                    " lattice cells at this l0 (limit 5e7)");
+  out.particles.reserve(static_cast<std::size_t>(cells / 2));
+  for (long j = j_min; j <= j_max; ++j) {
+    const double y = (double(j) + 0.5) * l0;
+    if (y > tank.height) continue;
+    for (long i = i_min; i <= i_max; ++i) {
+      const double x = (double(i) + 0.5) * l0;
+      if (scene.wavemaker && x < paddle && y > 0.0) {
+        // Paddle: layers counted from its face; behind it the tank is empty.
+        const double k = (paddle - x) / l0;
+        if (k < tank.wall_layers + eps)
+          out.particles.push(mps::ParticleType::wall, x, y, 0);
+        else if (k < layers + eps)
+          out.particles.push(mps::ParticleType::dummy, x, y, 0);
+        continue;
+      }
+      if (lattice.open(x, y)) {
+        for (const Box& b : scene.fluid)
+          if (b.contains(x, y)) {
+            out.particles.push(mps::ParticleType::fluid, x, y);
+            break;
+          }
+        continue;
+      }
+      const double d = lattice.depth(x, y, layers);
+      if (d < tank.wall_layers + eps)
+        out.particles.push(mps::ParticleType::wall, x, y);
+      else if (d < layers + eps)
+        out.particles.push(mps::ParticleType::dummy, x, y);
+    }
+  }
+  if (out.particles.count(mps::ParticleType::fluid) == 0)
+    return Status(StatusCode::invalid_argument, scene.source + ": the [[fluid]] boxes hold no fluid particle inside the tank");
+  return out;
+}
+
+Result<std::unique_ptr<mps::Solver>> make_solver(const Scene& scene) {
+  auto built = build_particles(scene);
+  if (!built.ok()) return built.status();
+  mps::SolverSettings settings = scene.solver;
+  const double margin = (scene.tank.wall_layers + scene.tank.dummy_layers + 1) * settings.l0;
+  const double left = scene.wavemaker ? scene.wavemaker->x - 0.5 * scene.wavemaker->motion.stroke : 0.0;
+  settings.domain_min_x = std::min(0.0, left) - margin - (scene.wavemaker ? 2.0 * settings.l0 : 0.0);
+  settings.domain_max_x = scene.tank.width + margin;
+  settings.domain_min_y = -margin;
+  settings.domain_max_y = 3.0 * scene.tank.height + 1.0;  // splashes may rise above the walls
+  auto solver = mps::Solver::create(settings, std::move(built.value().particles), std::move(built.value().motions));
+  if (!solver.ok()) return Status(solver.status().code(), scene.source + ": " + solver.status().message());
+  return solver;
+}
+
+}  // namespace breakwave::bake
