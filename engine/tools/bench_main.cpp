@@ -1,13 +1,270 @@
-// breakwave-bench
+// breakwave-bench: headless playback of a wave asset with per-phase timings.
+//
+// Each frame: advance(dt), build(view) (the runtime's phases from FrameStats), then
+// upload, draw and glFinish (timed here). Reports median, p95 and max of each phase after
+// the warm-up frames, triangles and sprites per frame, fps, and peak memory, as a table
+// on stdout and the same figures in JSON; optionally the PNG of one frame.
+#include <sys/resource.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "breakwave/engine/camera.hpp"
+#include "breakwave/engine/context.hpp"
+#include "breakwave/engine/renderer.hpp"
+#include "wave_source.hpp"
+
+namespace {
+
+using namespace breakwave;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+struct Summary {
+  double median = 0, p95 = 0, max = 0;
+};
+
+// Nearest-rank percentiles over the measured frames.
+Summary summarise(std::vector<double> v) {
+  if (v.empty()) return {};
+  std::sort(v.begin(), v.end());
+  auto rank = [&](double q) { return v[std::min(v.size() - 1, static_cast<size_t>(q * static_cast<double>(v.size())))]; };
+  return {rank(0.5), rank(0.95), v.back()};
+}
+
+struct Phase {
+  const char* name;
+  std::vector<double> ms;
+};
+
+// A JSON string literal's body: quotes, backslashes and control characters escaped.
+std::string json_escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(c));
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
+bool parse_size(const std::string& text, int& w, int& h) {
+  const size_t x = text.find('x');
+  if (x == std::string::npos) return false;
+  try {
+    size_t used_w = 0, used_h = 0;
+    w = std::stoi(text.substr(0, x), &used_w);
+    h = std::stoi(text.substr(x + 1), &used_h);
+    return used_w == x && used_h == text.size() - x - 1 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"breakwave-bench", "breakwave-bench"};
+  CLI::App app{"Headless playback benchmark: per-phase times, fps, triangles, sprites, peak memory.",
+               "breakwave-bench"};
   app.set_version_flag("--version", BREAKWAVE_VERSION);
-  std::string asset;
-  app.add_option("asset", asset, "wave asset (.bwave)")->required();
+  tools::SourceOptions source_options;
+  int frames = 300, warmup = 30, png_frame = -1;
+  std::string size_text = "1280x720", png_path, json_path;
+  double fps_step = 60.0;
+  bool no_render = false, lean = false, no_spray = false;
+  app.add_option("asset", source_options.asset_path, "wave asset (.bwave)");
+  app.add_flag("--synthetic", source_options.synthetic, "play the engine's procedural wave instead of an asset");
+  app.add_option("--frames", frames, "frames to measure (after the warm-up)")->check(CLI::Range(1, 10000000));
+  app.add_option("--warmup", warmup, "frames played before measuring")->check(CLI::Range(0, 1000000));
+  app.add_option("--lines", source_options.lines, "parallel 2D lines along z")->check(CLI::Range(1, 65536));
+  app.add_option("--seed", source_options.seed, "instance seed");
+  app.add_option("--scale", source_options.world_scale, "world scale lambda (Froude)")->check(CLI::PositiveNumber);
+  app.add_option("--size", size_text, "render size WxH");
+  app.add_option("--rate", fps_step, "playback rate: advance() steps 1/RATE seconds")->check(CLI::PositiveNumber);
+  app.add_option("--png", png_path, "write this frame's picture (see --png-frame)");
+  app.add_option("--png-frame", png_frame, "measured frame to save (default: the last)");
+  app.add_option("--json", json_path, "write the figures as JSON");
+  app.add_flag("--no-render", no_render, "runtime only: no GL context, no upload or draw");
+  app.add_flag("--lean", lean, "lean water shader (no screen-space refraction)");
+  app.add_flag("--no-spray", no_spray, "do not draw spray sprites");
   CLI11_PARSE(app, argc, argv);
-  std::fprintf(stderr, "breakwave-bench: not built yet\n");
-  return 2;
+
+  int width = 0, height = 0;
+  if (!parse_size(size_text, width, height)) {
+    std::fprintf(stderr, "breakwave-bench: --size '%s' is not WxH with positive W and H\n", size_text.c_str());
+    return 2;
+  }
+  if (source_options.asset_path.empty() == !source_options.synthetic) {
+    std::fprintf(stderr, "breakwave-bench: give an ASSET or --synthetic (not both)\n");
+    return 2;
+  }
+  if (no_render && !png_path.empty()) {
+    std::fprintf(stderr, "breakwave-bench: --png needs rendering (drop --no-render)\n");
+    return 2;
+  }
+
+  Result<std::unique_ptr<tools::WaveSource>> source = tools::WaveSource::open(source_options);
+  if (!source) {
+    std::fprintf(stderr, "breakwave-bench: %s\n", source.status().message().c_str());
+    return 1;
+  }
+  tools::WaveSource& wave = *source.value();
+
+  // Frame the camera on the whole wave (every line built once), then cull as a game would.
+  FrameGeometry geometry;
+  View all;
+  all.cull = false;
+  if (Status s = wave.build(all, geometry); !s.ok()) {
+    std::fprintf(stderr, "breakwave-bench: build: %s\n", s.message().c_str());
+    return 1;
+  }
+  glm::vec3 lo(0.0f), hi(1.0f);
+  if (!engine::geometry_bounds(geometry, lo, hi)) std::fprintf(stderr, "breakwave-bench: warning: empty first frame\n");
+  engine::OrbitCamera camera = engine::frame_bounds(lo, hi);
+  const float aspect = static_cast<float>(width) / static_cast<float>(height);
+  const View view = engine::make_view(camera, aspect, true);
+
+  std::unique_ptr<engine::HeadlessContext> context;
+  std::unique_ptr<engine::Renderer> renderer;
+  std::string gl = "none (--no-render)";
+  if (!no_render) {
+    Result<std::unique_ptr<engine::HeadlessContext>> c = engine::HeadlessContext::create();
+    if (!c) {
+      std::fprintf(stderr, "breakwave-bench: %s\n", c.status().message().c_str());
+      return 1;
+    }
+    context = std::move(c.value());
+    engine::RendererSettings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.refraction = !lean;
+    settings.spray = !no_spray;
+    Result<std::unique_ptr<engine::Renderer>> r = engine::Renderer::create(settings);
+    if (!r) {
+      std::fprintf(stderr, "breakwave-bench: renderer: %s\n", r.status().message().c_str());
+      return 1;
+    }
+    renderer = std::move(r.value());
+    if (Status s = renderer->set_ground({wave.ground_profile(), wave.world_scale(), lo.z, hi.z}); !s.ok()) {
+      std::fprintf(stderr, "breakwave-bench: ground: %s\n", s.message().c_str());
+      return 1;
+    }
+    gl = engine::gl_description();
+  }
+
+  std::vector<Phase> phases = {{"advance", {}}, {"build", {}},  {"  tiling", {}}, {"  smoothing", {}},
+                               {"  normals", {}}, {"  spray", {}}, {"upload", {}},   {"draw", {}},
+                               {"gpu finish", {}}, {"frame", {}}};
+  std::vector<double> triangles, sprites;
+  engine::Image picture;
+  const int total = warmup + frames;
+  const int save_at = png_frame < 0 ? frames - 1 : std::min(png_frame, frames - 1);
+  Clock::time_point measured_start = Clock::now();
+  for (int f = 0; f < total; ++f) {
+    if (f == warmup) measured_start = Clock::now();
+    const auto frame_start = Clock::now();
+    auto t = Clock::now();
+    if (Status s = wave.advance(1.0 / fps_step); !s.ok()) {
+      std::fprintf(stderr, "breakwave-bench: advance: %s\n", s.message().c_str());
+      return 1;
+    }
+    const double advance_ms = ms_since(t);
+    t = Clock::now();
+    if (Status s = wave.build(view, geometry); !s.ok()) {
+      std::fprintf(stderr, "breakwave-bench: build: %s\n", s.message().c_str());
+      return 1;
+    }
+    const double build_ms = ms_since(t);
+    engine::RenderTimings rt;
+    if (renderer) {
+      renderer->upload(geometry);
+      renderer->draw(camera);
+      renderer->finish();
+      rt = renderer->timings();
+    }
+    const double frame_ms = ms_since(frame_start);
+    if (f < warmup) continue;
+    const FrameStats& st = geometry.stats;
+    const double values[] = {advance_ms,  build_ms,     st.tiling_ms, st.smoothing_ms, st.normals_ms,
+                             st.spray_ms, rt.upload_ms, rt.draw_ms,   rt.finish_ms,    frame_ms};
+    for (size_t i = 0; i < phases.size(); ++i) phases[i].ms.push_back(values[i]);
+    triangles.push_back(static_cast<double>(geometry.indices.size() / 3));
+    sprites.push_back(static_cast<double>(geometry.sprites.size()));
+    if (renderer && !png_path.empty() && f - warmup == save_at) {
+      if (Status s = renderer->read_pixels(picture); !s.ok()) {
+        std::fprintf(stderr, "breakwave-bench: %s\n", s.message().c_str());
+        return 1;
+      }
+    }
+  }
+  const double measured_s = std::chrono::duration<double>(Clock::now() - measured_start).count();
+  const double fps = static_cast<double>(frames) / measured_s;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  const double peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  const Summary tri = summarise(triangles), spr = summarise(sprites);
+
+  std::printf("breakwave-bench %s: %s\n", BREAKWAVE_VERSION, wave.description().c_str());
+  std::printf("  %u lines, %s, %d frames measured after %d warm-up, %s%s\n", wave.lines(),
+              no_render ? "no rendering" : size_text.c_str(), frames, warmup, gl.c_str(),
+              lean ? ", lean water" : "");
+  std::printf("  %-12s %10s %10s %10s\n", "phase [ms]", "median", "p95", "max");
+  for (const Phase& p : phases) {
+    const Summary s = summarise(p.ms);
+    std::printf("  %-12s %10.3f %10.3f %10.3f\n", p.name, s.median, s.p95, s.max);
+  }
+  std::printf("  triangles/frame  median %.0f  max %.0f\n", tri.median, tri.max);
+  std::printf("  sprites/frame    median %.0f  max %.0f\n", spr.median, spr.max);
+  std::printf("  fps %.1f (sustained: %d frames in %.2f s)\n", fps, frames, measured_s);
+  std::printf("  peak memory %.1f MiB (max resident set)\n", peak_mib);
+
+  if (!json_path.empty()) {
+    std::ofstream out(json_path);
+    out << "{\n  \"tool\": \"breakwave-bench\",\n  \"version\": \"" << BREAKWAVE_VERSION << "\",\n";
+    out << "  \"source\": \"" << json_escape(source_options.synthetic ? std::string("synthetic") : source_options.asset_path) << "\",\n";
+    out << "  \"lines\": " << wave.lines() << ",\n  \"render\": " << (no_render ? "false" : "true") << ",\n";
+    out << "  \"width\": " << width << ",\n  \"height\": " << height << ",\n  \"lean\": " << (lean ? "true" : "false") << ",\n";
+    out << "  \"frames\": " << frames << ",\n  \"warmup\": " << warmup << ",\n";
+    out << "  \"phases_ms\": {\n";
+    for (size_t i = 0; i < phases.size(); ++i) {
+      std::string name = phases[i].name;
+      name.erase(0, name.find_first_not_of(' '));
+      std::replace(name.begin(), name.end(), ' ', '_');
+      const Summary s = summarise(phases[i].ms);
+      out << "    \"" << name << "\": {\"median\": " << s.median << ", \"p95\": " << s.p95 << ", \"max\": " << s.max
+          << "}" << (i + 1 < phases.size() ? "," : "") << "\n";
+    }
+    out << "  },\n  \"triangles_per_frame\": {\"median\": " << tri.median << ", \"max\": " << tri.max << "},\n";
+    out << "  \"sprites_per_frame\": {\"median\": " << spr.median << ", \"max\": " << spr.max << "},\n";
+    out << "  \"fps\": " << fps << ",\n  \"peak_memory_mib\": " << peak_mib << "\n}\n";
+    out.close();
+    if (!out) {
+      std::fprintf(stderr, "breakwave-bench: %s: cannot write JSON\n", json_path.c_str());
+      return 1;
+    }
+  }
+  if (!png_path.empty()) {
+    if (Status s = engine::write_png(picture, png_path); !s.ok()) {
+      std::fprintf(stderr, "breakwave-bench: %s\n", s.message().c_str());
+      return 1;
+    }
+    std::printf("  picture of measured frame %d: %s\n", save_at, png_path.c_str());
+  }
+  return 0;
 }

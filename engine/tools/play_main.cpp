@@ -1,13 +1,237 @@
-// breakwave-play
+// breakwave-play: an interactive viewer for a wave asset in an SDL2 window.
+//
+// Mouse: left-drag orbits, right-drag or wheel zooms, middle-drag pans.
+// Keys: W/A/S/D/Q/E fly the target, Space pauses, N steps one frame while paused,
+// +/- doubles/halves the lines, R toggles refraction (lean water), P spray, F wireframe,
+// O outlines, C writes a screenshot PNG, Esc quits. Frame stats are in the title bar.
+#include <SDL.h>
+
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
+#include <memory>
+#include <string>
+
+#include "breakwave/engine/camera.hpp"
+#include "breakwave/engine/context.hpp"
+#include "breakwave/engine/renderer.hpp"
+#include "wave_source.hpp"
+
+namespace {
+
+using namespace breakwave;
+using Clock = std::chrono::steady_clock;
+
+struct PlayState {
+  bool running = true;
+  bool paused = false;
+  bool step = false;
+  bool screenshot = false;
+  int screenshot_count = 0;
+};
+
+// Applies one input event to the camera, the renderer's toggles and the play state.
+// (The window size is polled each frame, so resizes need no event here.)
+void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::RendererSettings& rs, PlayState& st,
+                  tools::WaveSource& wave, bool& lines_changed) {
+  switch (e.type) {
+    case SDL_QUIT:
+      st.running = false;
+      break;
+    case SDL_MOUSEMOTION:
+      if (e.motion.state & SDL_BUTTON_LMASK) {
+        camera.yaw -= 0.005f * static_cast<float>(e.motion.xrel);
+        camera.pitch = std::clamp(camera.pitch + 0.005f * static_cast<float>(e.motion.yrel), -1.4f, 1.4f);
+      } else if (e.motion.state & SDL_BUTTON_RMASK) {
+        camera.distance = std::max(0.1f, camera.distance * (1.0f + 0.01f * static_cast<float>(e.motion.yrel)));
+      } else if (e.motion.state & SDL_BUTTON_MMASK) {
+        const glm::mat4 v = camera.view();
+        const glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
+        const float k = 0.0015f * camera.distance;
+        camera.target += k * (-static_cast<float>(e.motion.xrel) * right + static_cast<float>(e.motion.yrel) * up);
+      }
+      break;
+    case SDL_MOUSEWHEEL:
+      camera.distance = std::max(0.1f, camera.distance * (e.wheel.y > 0 ? 0.9f : 1.1f));
+      break;
+    case SDL_KEYDOWN: {
+      const glm::mat4 v = camera.view();
+      const glm::vec3 forward(-v[0][2], 0.0f, -v[2][2]), right(v[0][0], 0.0f, v[2][0]);
+      const float k = 0.05f * camera.distance;
+      switch (e.key.keysym.sym) {
+        case SDLK_ESCAPE: st.running = false; break;
+        case SDLK_SPACE: st.paused = !st.paused; break;
+        case SDLK_n: st.step = true; break;
+        case SDLK_w: camera.target += k * forward; break;
+        case SDLK_s: camera.target -= k * forward; break;
+        case SDLK_a: camera.target -= k * right; break;
+        case SDLK_d: camera.target += k * right; break;
+        case SDLK_q: camera.target.y -= k; break;
+        case SDLK_e: camera.target.y += k; break;
+        case SDLK_PLUS: case SDLK_EQUALS: case SDLK_KP_PLUS:
+          if (wave.set_lines(std::min(wave.lines() * 2, 4096u)).ok()) lines_changed = true;
+          break;
+        case SDLK_MINUS: case SDLK_KP_MINUS:
+          if (wave.set_lines(std::max(wave.lines() / 2, 2u)).ok()) lines_changed = true;
+          break;
+        case SDLK_r: rs.refraction = !rs.refraction; break;
+        case SDLK_p: rs.spray = !rs.spray; break;
+        case SDLK_f: rs.wireframe = !rs.wireframe; break;
+        case SDLK_o: rs.outlines = !rs.outlines; break;
+        case SDLK_c: st.screenshot = true; break;
+        default: break;
+      }
+      break;
+    }
+    default:
+      break;
+  }
+}
+
+bool parse_size(const std::string& text, int& w, int& h) {
+  return std::sscanf(text.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"breakwave-play", "breakwave-play"};
+  CLI::App app{"Interactive viewer: orbit with the mouse, Space pauses, N steps, +/- lines, R/P/F/O toggle "
+               "refraction, spray, wireframe, outlines, C screenshot, Esc quits.",
+               "breakwave-play"};
   app.set_version_flag("--version", BREAKWAVE_VERSION);
-  std::string asset;
-  app.add_option("asset", asset, "wave asset (.bwave)")->required();
+  tools::SourceOptions source_options;
+  std::string size_text = "1280x720", screenshot_path;
+  int max_frames = 0;
+  bool no_vsync = false;
+  app.add_option("asset", source_options.asset_path, "wave asset (.bwave)");
+  app.add_flag("--synthetic", source_options.synthetic, "play the engine's procedural wave instead of an asset");
+  app.add_option("--lines", source_options.lines, "parallel 2D lines along z")->check(CLI::Range(1, 4096));
+  app.add_option("--seed", source_options.seed, "instance seed");
+  app.add_option("--scale", source_options.world_scale, "world scale lambda (Froude)")->check(CLI::PositiveNumber);
+  app.add_option("--size", size_text, "initial window size WxH");
+  app.add_option("--frames", max_frames, "quit after this many frames (0: run until closed)")->check(CLI::NonNegativeNumber);
+  app.add_option("--screenshot", screenshot_path, "write the last frame to this PNG on exit");
+  app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
   CLI11_PARSE(app, argc, argv);
-  std::fprintf(stderr, "breakwave-play: not built yet\n");
-  return 2;
+
+  int width = 0, height = 0;
+  if (!parse_size(size_text, width, height)) {
+    std::fprintf(stderr, "breakwave-play: --size '%s' is not WxH with positive W and H\n", size_text.c_str());
+    return 2;
+  }
+  if (source_options.asset_path.empty() == !source_options.synthetic) {
+    std::fprintf(stderr, "breakwave-play: give an ASSET or --synthetic (not both)\n");
+    return 2;
+  }
+  Result<std::unique_ptr<tools::WaveSource>> source = tools::WaveSource::open(source_options);
+  if (!source) {
+    std::fprintf(stderr, "breakwave-play: %s\n", source.status().message().c_str());
+    return 1;
+  }
+  tools::WaveSource& wave = *source.value();
+
+  engine::WindowSettings ws;
+  ws.title = "breakwave-play";
+  ws.width = width;
+  ws.height = height;
+  ws.vsync = !no_vsync;
+  Result<std::unique_ptr<engine::Window>> window = engine::Window::create(ws);
+  if (!window) {
+    std::fprintf(stderr, "breakwave-play: %s\n", window.status().message().c_str());
+    return 1;
+  }
+  engine::RendererSettings rs;
+  rs.width = window.value()->drawable_width();
+  rs.height = window.value()->drawable_height();
+  Result<std::unique_ptr<engine::Renderer>> created = engine::Renderer::create(rs);
+  if (!created) {
+    std::fprintf(stderr, "breakwave-play: renderer: %s\n", created.status().message().c_str());
+    return 1;
+  }
+  engine::Renderer& renderer = *created.value();
+
+  // Frame the whole wave once, build its ground to the same z extent.
+  FrameGeometry geometry;
+  View all;
+  all.cull = false;
+  if (Status s = wave.build(all, geometry); !s.ok()) {
+    std::fprintf(stderr, "breakwave-play: build: %s\n", s.message().c_str());
+    return 1;
+  }
+  glm::vec3 lo(0.0f), hi(1.0f);
+  engine::geometry_bounds(geometry, lo, hi);
+  engine::OrbitCamera camera = engine::frame_bounds(lo, hi);
+  camera.distance *= 0.7f;
+  auto place_ground = [&](float z_min, float z_max) {
+    return renderer.set_ground({wave.ground_profile(), wave.world_scale(), z_min, z_max});
+  };
+  if (Status s = place_ground(lo.z, hi.z); !s.ok()) {
+    std::fprintf(stderr, "breakwave-play: ground: %s\n", s.message().c_str());
+    return 1;
+  }
+  std::printf("breakwave-play: %s, %s\n", wave.description().c_str(), engine::gl_description().c_str());
+
+  PlayState st;
+  int frame = 0;
+  auto last_title = Clock::now();
+  int frames_since_title = 0;
+  double frame_ms_sum = 0;
+  while (st.running) {
+    const auto start = Clock::now();
+    SDL_Event e;
+    bool lines_changed = false;
+    while (SDL_PollEvent(&e))
+      handle_event(e, camera, renderer.settings(), st, wave, lines_changed);
+    if (lines_changed) {  // a new instance spans another z range
+      FrameGeometry probe;
+      if (wave.build(all, probe).ok() && engine::geometry_bounds(probe, lo, hi)) (void)place_ground(lo.z, hi.z);
+    }
+    const int dw = window.value()->drawable_width(), dh = window.value()->drawable_height();
+    if (dw != renderer.settings().width || dh != renderer.settings().height) (void)renderer.resize(dw, dh);
+    if (!st.paused || st.step) {
+      if (Status s = wave.advance(1.0 / 60.0); !s.ok()) {
+        std::fprintf(stderr, "breakwave-play: advance: %s\n", s.message().c_str());
+        return 1;
+      }
+      st.step = false;
+    }
+    const float aspect = static_cast<float>(dw) / static_cast<float>(std::max(dh, 1));
+    if (Status s = wave.build(engine::make_view(camera, aspect, true), geometry); !s.ok()) {
+      std::fprintf(stderr, "breakwave-play: build: %s\n", s.message().c_str());
+      return 1;
+    }
+    renderer.upload(geometry);
+    renderer.draw(camera);
+    const bool last = max_frames > 0 && frame + 1 >= max_frames;
+    if (st.screenshot || (last && !screenshot_path.empty())) {
+      engine::Image image;
+      const std::string path = last && !screenshot_path.empty()
+                                   ? screenshot_path
+                                   : "breakwave-screenshot-" + std::to_string(st.screenshot_count++) + ".png";
+      Status s = renderer.read_pixels(image);
+      if (s.ok()) s = engine::write_png(image, path);
+      std::printf("breakwave-play: screenshot %s: %s\n", path.c_str(), s.ok() ? "written" : s.message().c_str());
+      if (!s.ok() && last) return 1;
+      st.screenshot = false;
+    }
+    renderer.present(dw, dh);
+    window.value()->swap();
+    ++frame;
+    frame_ms_sum += std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    ++frames_since_title;
+    if (Clock::now() - last_title > std::chrono::milliseconds(500)) {
+      char title[256];
+      std::snprintf(title, sizeof title, "breakwave-play | %.1f fps (%.1f ms) | %u lines | %zu tris | %zu sprites%s",
+                    1000.0 * frames_since_title / frame_ms_sum, frame_ms_sum / frames_since_title, wave.lines(),
+                    geometry.indices.size() / 3, geometry.sprites.size(), st.paused ? " | paused" : "");
+      window.value()->set_title(title);
+      last_title = Clock::now();
+      frames_since_title = 0;
+      frame_ms_sum = 0;
+    }
+    if (last) st.running = false;
+  }
+  std::printf("breakwave-play: %d frames\n", frame);
+  return 0;
 }
