@@ -47,7 +47,13 @@ inline constexpr uint64_t kMaxTotalRawBytes = uint64_t(512) << 20;  // all chunk
 inline constexpr int kZstdLevel = 19;  // fixed, so the same input gives the same bytes
 // Quantized coordinates are integers in [0, kMaxUnits] steps of `step` from `origin`.
 inline constexpr int64_t kMaxUnits = int64_t(1) << 30;
-inline constexpr double kStepsPerSpacing = 256;  // step = l0 / 256: error <= l0 / 512
+inline constexpr double kStepsPerSpacing = 128;  // step = l0 / 128: error <= l0 / 256
+inline constexpr double kDensityStep = 1.0 / 1024;  // n/n0 error <= 4.9e-4
+inline constexpr double kSpeedStep = 1.0 / 1024;    // [m/s]; speed error <= 0.49 mm/s
+// The smallest encodings: a vertex is two 1-byte varints, a splash particle five (id and
+// four quantities). The reader bounds counts with these before it allocates.
+inline constexpr uint64_t kMinVertexBytes = 2;
+inline constexpr uint64_t kMinSplashBytes = 5;
 
 std::string kind_name(uint32_t kind);  // "META", or "0x00ab12cd" when not printable
 
@@ -87,12 +93,30 @@ Status decode_metadata(const Section& s, uint16_t minor, const std::string& name
 std::vector<std::byte> encode_ground(std::span<const Vec2f> profile);
 Status decode_ground(const Section& s, const std::string& name, std::vector<Vec2f>& out);
 
-// How frame coordinates are quantized: value = origin + units * step.
+// How frame data is quantized: x = origin_x + units * step (y alike), n/n0 = units *
+// density_step, speed = units * speed_step.
 struct Quantizer {
   double origin_x = 0, origin_y = 0;
   double step = 1;
+  double density_step = kDensityStep;
+  double speed_step = kSpeedStep;
 };
 Quantizer choose_quantizer(const AssetData& data);
+
+int64_t to_units(float v, double origin, double step);  // nearest, clamped to +-kMaxUnits
+float from_units(int64_t u, double origin, double step);
+
+// One chunk of frames <-> its bytes before zstd (asset_chunk_codec.cpp).
+Result<std::vector<std::byte>> encode_chunk(std::span<const AssetFrame> frames,
+                                            const Quantizer& q);
+struct ChunkScratch {  // reused from chunk to chunk while decoding
+  std::vector<size_t> frame_start;
+  std::vector<uint32_t> ids;
+  std::vector<int64_t> ref, value;
+};
+// Fills `out` (one entry per frame of the chunk). `where` names the chunk in errors.
+Status decode_chunk(std::span<const std::byte> raw, const std::string& where, const Quantizer& q,
+                    ChunkScratch& scratch, std::span<AssetFrame> out);
 
 struct FrameSections {
   std::vector<std::byte> index;  // FIDX

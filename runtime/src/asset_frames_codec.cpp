@@ -15,14 +15,10 @@ namespace breakwave::asset_format {
 
 namespace {
 
-constexpr uint64_t kIndexHeaderSize = 8 + 4 + 4 + 3 * 8;
+constexpr uint64_t kIndexHeaderSize = 8 + 4 + 4 + 5 * 8;
 constexpr uint64_t kIndexEntrySize = 4 + 8 + 8 + 8;
 constexpr double kMaxAbsOrigin = 1e30;  // keeps origin + units * step inside float range
 constexpr double kMaxStep = 1e22;
-// Smallest encodings: a vertex is two 1-byte varints; a splash particle is three varints
-// (id delta, x, y) and two 4-byte floats.
-constexpr uint64_t kMinVertexBytes = 2;
-constexpr uint64_t kMinSplashBytes = 3 + 8;
 
 struct ZstdCCtxFree {
   void operator()(ZSTD_CCtx* c) const { ZSTD_freeCCtx(c); }
@@ -30,105 +26,6 @@ struct ZstdCCtxFree {
 struct ZstdDCtxFree {
   void operator()(ZSTD_DCtx* c) const { ZSTD_freeDCtx(c); }
 };
-
-int64_t to_units(float v, double origin, double step) {
-  const double u = std::round((double(v) - origin) / step);
-  return static_cast<int64_t>(std::clamp(u, 0.0, double(kMaxUnits)));
-}
-float from_units(int64_t u, double origin, double step) {
-  return static_cast<float>(origin + double(u) * step);
-}
-
-// Splash positions are predicted from the same id in the previous frame of the chunk
-// (found by a forward merge walk, since both frames are sorted by id), else from the
-// previous particle of this frame. Encoder and decoder run this same walk.
-struct SplashPredictor {
-  std::vector<uint32_t> prev_id, cur_id;
-  std::vector<int64_t> prev_u, cur_u;  // x, y interleaved
-  size_t j = 0;
-  int64_t last_x = 0, last_y = 0;
-
-  void start_frame() {
-    std::swap(prev_id, cur_id);
-    std::swap(prev_u, cur_u);
-    cur_id.clear();
-    cur_u.clear();
-    j = 0;
-    last_x = last_y = 0;
-  }
-  void start_chunk() {
-    prev_id.clear();
-    prev_u.clear();
-    cur_id.clear();
-    cur_u.clear();
-  }
-  void predict(uint32_t id, int64_t& px, int64_t& py) {
-    while (j < prev_id.size() && prev_id[j] < id) ++j;
-    if (j < prev_id.size() && prev_id[j] == id) {
-      px = prev_u[2 * j];
-      py = prev_u[2 * j + 1];
-    } else {
-      px = last_x;
-      py = last_y;
-    }
-  }
-  void record(uint32_t id, int64_t ux, int64_t uy) {
-    cur_id.push_back(id);
-    cur_u.push_back(ux);
-    cur_u.push_back(uy);
-    last_x = ux;
-    last_y = uy;
-  }
-};
-
-std::vector<std::byte> encode_chunk(std::span<const AssetFrame> frames, const Quantizer& q) {
-  std::vector<std::byte> out;
-  ByteWriter w(out);
-  for (const AssetFrame& f : frames) {
-    w.varint(f.outline.size());
-    w.varint(f.splash.size());
-  }
-  for (const AssetFrame& f : frames) {
-    int64_t px = 0, py = 0;  // outline vertices: delta from the previous vertex
-    for (Vec2f p : f.outline) {
-      const int64_t ux = to_units(p.x, q.origin_x, q.step), uy = to_units(p.y, q.origin_y, q.step);
-      w.varint(zigzag(ux - px));
-      w.varint(zigzag(uy - py));
-      px = ux;
-      py = uy;
-    }
-  }
-  for (const AssetFrame& f : frames) {
-    int64_t prev = 0;
-    for (const SplashParticle& s : f.splash) {
-      w.varint(zigzag(int64_t(s.id) - prev));
-      prev = s.id;
-    }
-  }
-  SplashPredictor pred;
-  pred.start_chunk();
-  for (const AssetFrame& f : frames) {
-    pred.start_frame();
-    for (const SplashParticle& s : f.splash) {
-      const int64_t ux = to_units(s.x, q.origin_x, q.step), uy = to_units(s.y, q.origin_y, q.step);
-      int64_t px = 0, py = 0;
-      pred.predict(s.id, px, py);
-      w.varint(zigzag(ux - px));
-      w.varint(zigzag(uy - py));
-      pred.record(s.id, ux, uy);
-    }
-  }
-  // n/n0 and speed are stored exactly, as float32 bits split into byte planes so that the
-  // slowly varying sign/exponent bytes sit together for zstd.
-  for (int field = 0; field < 2; ++field)
-    for (int plane = 0; plane < 4; ++plane)
-      for (const AssetFrame& f : frames)
-        for (const SplashParticle& s : f.splash) {
-          const uint32_t bits = std::bit_cast<uint32_t>(field == 0 ? s.density_ratio : s.speed);
-          w.u8(static_cast<uint8_t>(bits >> (8 * plane)));
-        }
-  return out;
-}
 
 }  // namespace
 
@@ -181,12 +78,16 @@ Result<FrameSections> encode_frames(const AssetData& data) {
   idx.f64(q.origin_x);
   idx.f64(q.origin_y);
   idx.f64(q.step);
+  idx.f64(q.density_step);
+  idx.f64(q.speed_step);
   std::vector<std::byte> compressed;
   for (uint32_t c = 0; c < chunks; ++c) {
     const size_t first = size_t(c) * kFramesPerChunk;
     const size_t count = std::min<size_t>(kFramesPerChunk, n - first);
-    const std::vector<std::byte> raw =
+    Result<std::vector<std::byte>> encoded =
         encode_chunk(std::span(data.frames).subspan(first, count), q);
+    if (!encoded) return encoded.status();
+    const std::vector<std::byte>& raw = encoded.value();
     if (raw.size() > kMaxChunkRawBytes)
       return Status(StatusCode::invalid_argument,
                     "frames " + std::to_string(first) + ".." + std::to_string(first + count) +
@@ -233,6 +134,8 @@ Result<FrameIndex> parse_index(const Section& index, const Section& data,
   r.f64(q.origin_x, "origin_x");
   r.f64(q.origin_y, "origin_y");
   r.f64(q.step, "step");
+  r.f64(q.density_step, "density_step");
+  r.f64(q.speed_step, "speed_step");
   if (!r.ok()) return r.status();
   const auto bad = [&](uint64_t at, const std::string& what) {
     return Status(StatusCode::corrupt_data,
@@ -260,6 +163,9 @@ Result<FrameIndex> parse_index(const Section& index, const Section& data,
     return bad(16, "quantization origin is not a finite number within +-1e30");
   if (!(q.step > 0) || !(q.step <= kMaxStep))
     return bad(32, "quantization step is not a number in (0, 1e22]");
+  if (!(q.density_step > 0) || !(q.density_step <= 1) || !(q.speed_step > 0) ||
+      !(q.speed_step <= 1))
+    return bad(40, "density or speed step is not a number in (0, 1]");
 
   fi.chunks.resize(info.chunk_count);
   uint64_t frames_left = info.frame_count;
@@ -302,98 +208,6 @@ Result<FrameIndex> parse_index(const Section& index, const Section& data,
   return fi;
 }
 
-// Decodes one decompressed chunk into `out` (its frames, already sized).
-Status decode_chunk(std::span<const std::byte> raw, const std::string& where, const Quantizer& q,
-                    SplashPredictor& pred, std::span<AssetFrame> out) {
-  ByteReader r(raw, 0, where);
-  uint64_t need = 0;  // least bytes the counts so far imply
-  for (AssetFrame& f : out) {
-    uint64_t nv = 0, ns = 0;
-    const uint64_t at = r.position();
-    r.varint(nv, "outline_count");
-    r.varint(ns, "splash_count");
-    if (!r.ok()) return r.status();
-    if (nv > raw.size() / kMinVertexBytes || ns > raw.size() / kMinSplashBytes)
-      return Status(StatusCode::corrupt_data, where + " at byte " + std::to_string(at) +
-                                                  ": counts do not fit the chunk");
-    need += nv * kMinVertexBytes + ns * kMinSplashBytes;
-    if (need > r.remaining())
-      return Status(StatusCode::corrupt_data,
-                    where + " at byte " + std::to_string(at) + ": counts need at least " +
-                        std::to_string(need) + " bytes, " + std::to_string(r.remaining()) +
-                        " are left");
-    f.outline.resize(nv);
-    f.splash.resize(ns);
-  }
-  const auto units = [&](int64_t prev, int64_t& u, const char* field) {
-    uint64_t z = 0;
-    const uint64_t at = r.position();
-    if (!r.varint(z, field)) return false;
-    const int64_t d = unzigzag(z);
-    if (d < -kMaxUnits || d > kMaxUnits || prev + d < 0 || prev + d > kMaxUnits)
-      return r.fail_at(at, StatusCode::corrupt_data,
-                       std::string("'") + field + "' leaves the quantization range");
-    u = prev + d;
-    return true;
-  };
-  for (AssetFrame& f : out) {
-    int64_t ux = 0, uy = 0;
-    for (Vec2f& p : f.outline) {
-      if (!units(ux, ux, "outline.x") || !units(uy, uy, "outline.y")) return r.status();
-      p = {from_units(ux, q.origin_x, q.step), from_units(uy, q.origin_y, q.step)};
-    }
-  }
-  for (AssetFrame& f : out) {
-    int64_t prev = 0;
-    for (SplashParticle& s : f.splash) {
-      uint64_t z = 0;
-      const uint64_t at = r.position();
-      if (!r.varint(z, "splash.id")) return r.status();
-      const int64_t d = unzigzag(z);
-      if (d < -int64_t(UINT32_MAX) || d > int64_t(UINT32_MAX) || prev + d < 0 ||
-          prev + d > int64_t(UINT32_MAX))
-        return Status(StatusCode::corrupt_data,
-                      where + " at byte " + std::to_string(at) + ": splash id out of range");
-      prev += d;
-      s.id = static_cast<uint32_t>(prev);
-    }
-  }
-  pred.start_chunk();
-  for (AssetFrame& f : out) {
-    pred.start_frame();
-    for (SplashParticle& s : f.splash) {
-      int64_t px = 0, py = 0, ux = 0, uy = 0;
-      pred.predict(s.id, px, py);
-      if (!units(px, ux, "splash.x") || !units(py, uy, "splash.y")) return r.status();
-      pred.record(s.id, ux, uy);
-      s.x = from_units(ux, q.origin_x, q.step);
-      s.y = from_units(uy, q.origin_y, q.step);
-    }
-  }
-  uint64_t total_splash = 0;
-  for (const AssetFrame& f : out) total_splash += f.splash.size();
-  std::span<const std::byte> planes;
-  if (!r.take(planes, 8 * total_splash, "splash.density_ratio+speed")) return r.status();
-  for (int field = 0; field < 2; ++field) {
-    size_t k = 0;
-    for (AssetFrame& f : out)
-      for (SplashParticle& s : f.splash) {
-        uint32_t bits = 0;
-        for (int plane = 0; plane < 4; ++plane)
-          bits |= uint32_t(std::to_integer<uint8_t>(
-                      planes[(size_t(field) * 4 + size_t(plane)) * total_splash + k]))
-                  << (8 * plane);
-        (field == 0 ? s.density_ratio : s.speed) = std::bit_cast<float>(bits);
-        ++k;
-      }
-  }
-  if (r.remaining() != 0)
-    return Status(StatusCode::corrupt_data, where + " at byte " + std::to_string(r.position()) +
-                                                ": " + std::to_string(r.remaining()) +
-                                                " unexpected trailing bytes");
-  return {};
-}
-
 }  // namespace
 
 Result<FrameIndexInfo> read_frame_index(const Section& index, const Section& data,
@@ -413,7 +227,7 @@ Status decode_frames(const Section& index, const Section& data, const std::strin
   out.clear();
   out.resize(static_cast<size_t>(fi.info.frame_count));
   std::vector<std::byte> raw;
-  SplashPredictor pred;
+  ChunkScratch scratch;
   size_t first = 0;
   for (size_t c = 0; c < fi.chunks.size(); ++c) {
     const ChunkEntry& e = fi.chunks[c];
@@ -442,7 +256,7 @@ Status decode_frames(const Section& index, const Section& data, const std::strin
       return bad(std::string("zstd: ") +
                  (ZSTD_isError(got) ? ZSTD_getErrorName(got) : "short decompression"));
     const std::string raw_where = where + ", decompressed";
-    if (Status s = decode_chunk(raw, raw_where, fi.info.quantizer, pred,
+    if (Status s = decode_chunk(raw, raw_where, fi.info.quantizer, scratch,
                                 std::span(out).subspan(first, e.frames));
         !s.ok())
       return s;

@@ -45,6 +45,9 @@ af::SectionBlob* find(std::vector<af::SectionBlob>& blobs, uint32_t kind) {
   return nullptr;
 }
 
+// FIDX: frame count, frames per chunk, chunk count, five doubles; then the chunk entries.
+constexpr size_t kIndexHeader = 8 + 4 + 4 + 5 * 8;
+
 void put_u64(std::vector<std::byte>& b, size_t at, uint64_t v) {
   for (int i = 0; i < 8; ++i) b[at + i] = std::byte(uint8_t(v >> (8 * i)));
 }
@@ -196,7 +199,7 @@ TEST(AssetCorruption, DecompressionBombIsRefusedBeforeDecompressing) {
   // Chunk 0 claims a decompressed size beyond the per-chunk cap.
   std::vector<af::SectionBlob> blobs = sections_of(small_bytes());
   std::vector<std::byte>& index = find(blobs, af::kKindFrameIndex)->bytes;
-  put_u64(index, 40 + 4 + 8 + 8, uint64_t(1) << 36);  // header 40, then frames, offset, stored
+  put_u64(index, kIndexHeader + 4 + 8 + 8, uint64_t(1) << 36);  // frames, offset, stored, raw
   Status s = load(af::encode_container(blobs));
   EXPECT_EQ(s.code(), StatusCode::corrupt_data);
   EXPECT_TRUE(contains(s.message(), "decompressed size 68719476736")) << s.message();
@@ -204,7 +207,7 @@ TEST(AssetCorruption, DecompressionBombIsRefusedBeforeDecompressing) {
   // A size within the cap that disagrees with the zstd frame's own header.
   blobs = sections_of(small_bytes());
   std::vector<std::byte>& index2 = find(blobs, af::kKindFrameIndex)->bytes;
-  put_u64(index2, 40 + 4 + 8 + 8, 1000);
+  put_u64(index2, kIndexHeader + 4 + 8 + 8, 1000);
   s = load(af::encode_container(blobs));
   EXPECT_TRUE(contains(s.message(), "does not declare the indexed size")) << s.message();
 }

@@ -1,10 +1,12 @@
-// Round trip: what is stored exactly comes back bit for bit; quantized coordinates come
-// back within the documented bound (half a quantization step, plus float32 rounding).
+// Round trip: what is stored exactly (metadata, ground, counts, ids) comes back bit for
+// bit; quantized values (frame coordinates, n/n0, speed) come back within the documented
+// bound: half a quantization step, plus float32 rounding.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
+#include "asset_format.hpp"
 #include "breakwave/asset.hpp"
 #include "synthetic_asset.hpp"
 
@@ -54,9 +56,9 @@ void expect_round_trip(const AssetData& d) {
       EXPECT_EQ(v.splash[i].id, want.splash[i].id);
       expect_near_q(v.splash[i].x, want.splash[i].x, step, "splash x");
       expect_near_q(v.splash[i].y, want.splash[i].y, step, "splash y");
-      // n/n0 and speed are stored as float32 bits: exact.
-      EXPECT_EQ(v.splash[i].density_ratio, want.splash[i].density_ratio);
-      EXPECT_EQ(v.splash[i].speed, want.splash[i].speed);
+      expect_near_q(v.splash[i].density_ratio, want.splash[i].density_ratio,
+                    asset_format::kDensityStep, "density ratio");
+      expect_near_q(v.splash[i].speed, want.splash[i].speed, asset_format::kSpeedStep, "speed");
     }
   }
 }

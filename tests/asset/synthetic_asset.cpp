@@ -64,17 +64,23 @@ AssetData make_synthetic_asset(const SyntheticAssetSpec& spec) {
                        float(y + (rng.uniform() - 0.5) * 0.2 * l0)};
     }
     fr.splash.resize(spec.splash_particles);
+    const double dt = d.meta.frame_interval;
+    const uint32_t life = 16;  // frames a droplet flies before it rejoins the water
     for (uint32_t k = 0; k < spec.splash_particles; ++k) {
       SplashParticle& p = fr.splash[k];
-      p.id = 5000 + f + 3 * k;  // sorted; the window slides so ids come and go
-      const double age = 0.01 * double((f + k) % 40);
+      // Slot k flies a droplet for `life` frames, then a new one with a new id takes over.
+      p.id = 5000 + k + spec.splash_particles * ((f + k) / life);
+      const double age = dt * double((f + k) % life);
       const double vx = 1.2 + 0.3 * std::sin(double(p.id));
-      const double vy = 1.0 + 0.5 * std::cos(double(p.id));
+      const double vy = 2.0 + 0.5 * std::cos(double(p.id));
       p.x = float(1.8 + 0.004 * (p.id % 97) + vx * age);
       p.y = float(0.42 + vy * age - 4.905 * age * age);
-      p.density_ratio = float(0.3 + 0.6 * rng.uniform());
+      // n/n0 falls as the droplet leaves the water, with MPS-like neighbour-count noise.
+      p.density_ratio = float(0.9 - 0.5 * age / (dt * life) + 0.04 * (rng.uniform() - 0.5));
       p.speed = float(std::hypot(vx, vy - 9.81 * age));
     }
+    std::sort(fr.splash.begin(), fr.splash.end(),
+              [](const SplashParticle& a, const SplashParticle& b) { return a.id < b.id; });
   }
   return d;
 }
