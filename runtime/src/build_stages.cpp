@@ -1,0 +1,105 @@
+// The stages of a build and their dispatch: line positions, strip tiling (sec. 3.2), spray
+// (sec. 4). Smoothing and normals live in smoothing.cpp and normals.cpp.
+#include <algorithm>
+
+#include "wave_instance_impl.hpp"
+
+namespace breakwave {
+
+void BuildWorker::Impl::reserve(size_t n) {
+  tiling.reserve(n);
+  for (auto* v : {&prev_x, &prev_y, &next_x, &next_y})
+    if (v->size() < n) v->resize(n);
+  for (auto* v : {&prev_n, &next_n})
+    if (v->size() < n) v->resize(n);
+}
+
+BuildWorker::BuildWorker() : impl_(std::make_unique<Impl>()) {}
+BuildWorker::~BuildWorker() = default;
+BuildWorker::BuildWorker(BuildWorker&&) noexcept = default;
+BuildWorker& BuildWorker::operator=(BuildWorker&&) noexcept = default;
+
+void WaveInstance::Impl::stage_positions(uint32_t begin, uint32_t end) {
+  for (uint32_t b = begin; b < end; ++b) {
+    const std::span<const Vec2f> p = line_outline(b);
+    float* x = px.data() + vbase[b];
+    float* y = py.data() + vbase[b];
+    for (size_t i = 0; i < p.size(); ++i) {
+      x[i] = p[i].x;
+      y[i] = p[i].y;
+    }
+  }
+}
+
+void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out) {
+  const TilingOptions options{settings.tiling_weights, true};
+  for (uint32_t s = begin; s < end; ++s) {
+    const uint32_t b = strip_first[s];
+    tile_strip(line_outline(b), line_outline(b + 1), vbase[b], vbase[b + 1], options, w.tiling,
+               out.indices.data() + size_t(3) * tri_base[s], edges.data() + edge_base[s]);
+  }
+}
+
+void WaveInstance::Impl::stage_spray_update(uint32_t begin, uint32_t end) {
+  const uint64_t tick = sampler.tick();
+  for (uint32_t b = begin; b < end; ++b) {
+    const uint32_t k = built[b], f = sampler.frame(k);
+    const bool restart = f < last_frame[k];  // wrapped to the start of the segment
+    last_frame[k] = f;
+    sprite_count[b] = spray.update_line(k, asset->frame(f), tick, restart);
+  }
+}
+
+void WaveInstance::Impl::stage_spray_plan(FrameGeometry& out) {
+  // Whole lines past the sprite cap are left out (a line's sprites are written together).
+  uint32_t total = 0;
+  const uint32_t cap = settings.spray.enabled ? settings.spray.max_sprites : 0;
+  for (uint32_t b = 0; b < built_count; ++b) {
+    if (total + uint64_t(sprite_count[b]) > cap) sprite_count[b] = 0;
+    sprite_base[b] = total;
+    total += sprite_count[b];
+  }
+  sprite_total = total;
+  out.sprites.resize(total);  // within the capacity reserved at the first build
+}
+
+void WaveInstance::Impl::stage_spray_emit(uint32_t begin, uint32_t end, FrameGeometry& out) {
+  const uint64_t tick = sampler.tick();
+  for (uint32_t b = begin; b < end; ++b)
+    if (sprite_count[b])
+      spray.emit_line(built[b], asset->frame(sampler.frame(built[b])), tick, line_z(b), scale,
+                      out.sprites.data() + sprite_base[b]);
+}
+
+void WaveInstance::run_stage(uint32_t stage, uint32_t begin, uint32_t end, BuildWorker& worker,
+                             FrameGeometry& out) {
+  Impl& m = *impl_;
+  if (!m.building || begin >= end) return;
+  const StageLayout& L = m.stages;
+  BuildWorker::Impl& w = *worker.impl_;
+  w.reserve(m.max_vertices);  // a worker made by make_worker() is already large enough
+  const auto clamp_to = [&](uint32_t items) { end = std::min(end, items); };
+  if (stage == L.positions()) {
+    clamp_to(m.built_count);
+    m.stage_positions(begin, end);
+  } else if (stage == L.tiling()) {
+    clamp_to(m.strip_count);
+    m.stage_tiling(begin, end, w, out);
+  } else if (stage >= L.smoothing(0) && stage < L.smoothing(L.passes)) {
+    clamp_to(m.built_count);
+    m.stage_smoothing(stage - L.smoothing(0), begin, end, w);
+  } else if (stage == L.normals()) {
+    clamp_to(m.built_count);
+    m.stage_normals(begin, end, w, out);
+  } else if (stage == L.spray_update()) {
+    clamp_to(m.built_count);
+    m.stage_spray_update(begin, end);
+  } else if (stage == L.spray_plan()) {
+    m.stage_spray_plan(out);
+  } else if (stage == L.spray_emit()) {
+    clamp_to(m.built_count);
+    m.stage_spray_emit(begin, end, out);
+  }
+}
+
+}  // namespace breakwave

@@ -1,0 +1,135 @@
+// Which lines a view needs: distance thinning, frustum culling of line pairs, and the
+// offsets that let every stage write its own disjoint part of the output (begin_build).
+#include <algorithm>
+#include <cmath>
+
+#include "wave_instance_impl.hpp"
+
+namespace breakwave {
+
+bool box_outside_frustum(const std::array<float, 16>& m, const float lo[3], const float hi[3]) {
+  float clip[8][4];
+  for (int c = 0; c < 8; ++c) {
+    const float x = c & 1 ? hi[0] : lo[0], y = c & 2 ? hi[1] : lo[1], z = c & 4 ? hi[2] : lo[2];
+    for (int r = 0; r < 4; ++r) clip[c][r] = m[r] * x + m[4 + r] * y + m[8 + r] * z + m[12 + r];
+  }
+  for (int axis = 0; axis < 3; ++axis)
+    for (int sign = -1; sign <= 1; sign += 2) {
+      bool all_out = true;
+      for (int c = 0; c < 8 && all_out; ++c) all_out = sign * clip[c][axis] > clip[c][3];
+      if (all_out) return true;
+    }
+  return false;
+}
+
+namespace {
+
+// The line stride at distance d: 1 nearer than `start`, then 2, 4, ... per doubling.
+uint32_t thinning_stride(float d, const LodSettings& lod) {
+  if (!(lod.thinning_distance > 0) || !(d >= lod.thinning_distance)) return 1;
+  uint32_t stride = 2;
+  for (float r = d / lod.thinning_distance; r >= 2.0f && stride < lod.max_thinning; r *= 0.5f) stride *= 2;
+  return std::min(stride, lod.max_thinning);
+}
+
+}  // namespace
+
+Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out) {
+  Impl& m = *impl_;
+  const uint32_t n = m.settings.lines;
+  const auto box_of = [&](uint32_t line) { return m.frame_box[m.sampler.frame(line)]; };
+
+  // Thinning: candidate lines, each stride chosen by the distance to the line's middle.
+  uint32_t nc = 0;
+  for (uint32_t k = 0;;) {
+    m.candidates[nc++] = k;
+    if (k + 1 >= n) break;
+    const Box2 b = box_of(k);
+    const float dx = 0.5f * (b.x0 + b.x1) - view.eye[0], dy = 0.5f * (b.y0 + b.y1) - view.eye[1];
+    const float dz = float(k) * m.z_step - view.eye[2];
+    k = std::min(n - 1, k + thinning_stride(std::sqrt(dx * dx + dy * dy + dz * dz), m.settings.lod));
+  }
+  // Frustum culling of candidate pairs (a single line when there is only one).
+  const auto visible = [&](uint32_t a, uint32_t b) {
+    if (!view.cull) return true;
+    const Box2 ba = box_of(a), bb = box_of(b);
+    const float lo[3] = {std::min(ba.x0, bb.x0), std::min(ba.y0, bb.y0), float(a) * m.z_step};
+    const float hi[3] = {std::max(ba.x1, bb.x1), std::max(ba.y1, bb.y1), float(b) * m.z_step};
+    return !box_outside_frustum(view.view_projection, lo, hi);
+  };
+  const uint32_t pairs = nc - 1;
+  for (uint32_t j = 0; j < pairs; ++j) m.pair_visible[j] = visible(m.candidates[j], m.candidates[j + 1]);
+
+  m.built_count = m.strip_count = 0;
+  if (nc == 1) {
+    if (visible(0, 0)) {
+      m.built[0] = 0;
+      m.strip_after[0] = -1;
+      m.built_count = 1;
+    }
+  } else {
+    for (uint32_t j = 0; j < nc; ++j) {
+      const bool left = j > 0 && m.pair_visible[j - 1], right = j < pairs && m.pair_visible[j];
+      if (!left && !right) continue;
+      const uint32_t b = m.built_count++;
+      m.built[b] = m.candidates[j];
+      m.strip_after[b] = -1;
+      if (left) {  // candidates j-1 and j are both built and adjacent in the built list
+        m.strip_after[b - 1] = int32_t(m.strip_count);
+        m.strip_first[m.strip_count++] = b - 1;
+      }
+    }
+  }
+
+  // Offsets: vertices per built line; triangles and tiling edges per strip (known exactly).
+  m.vbase[0] = 0;
+  for (uint32_t b = 0; b < m.built_count; ++b) m.vbase[b + 1] = m.vbase[b] + uint32_t(m.line_outline(b).size());
+  m.tri_base[0] = m.edge_base[0] = 0;
+  for (uint32_t s = 0; s < m.strip_count; ++s) {
+    const size_t na = m.line_outline(m.strip_first[s]).size(), nb = m.line_outline(m.strip_first[s] + 1).size();
+    m.tri_base[s + 1] = m.tri_base[s] + strip_triangle_count(na, nb);
+    m.edge_base[s + 1] = m.edge_base[s] + strip_edge_count(na, nb);
+  }
+
+  try {
+    // First use: reserve the most any frame can need, so later frames never allocate.
+    const size_t max_v = size_t(n) * m.max_vertices;
+    const size_t max_t = size_t(n > 1 ? n - 1 : 0) * 2 * (m.max_vertices ? m.max_vertices - 1 : 0);
+    if (out.vertices.capacity() < max_v) out.vertices.reserve(max_v);
+    if (out.indices.capacity() < 3 * max_t) out.indices.reserve(3 * max_t);
+    const size_t max_s = m.settings.spray.enabled ? m.settings.spray.max_sprites : 0;
+    if (out.sprites.capacity() < max_s) out.sprites.reserve(max_s);
+    out.vertices.resize(m.vbase[m.built_count]);
+    out.indices.resize(size_t(3) * m.tri_base[m.strip_count]);
+  } catch (const std::bad_alloc&) {
+    return Status(StatusCode::out_of_memory, "out of memory sizing the frame geometry");
+  }
+  m.building = true;
+
+  BuildPlan plan;
+  plan.stage_count = m.stages.count();
+  plan.items[m.stages.positions()] = m.built_count;
+  plan.items[m.stages.tiling()] = m.strip_count;
+  for (uint32_t p = 0; p < m.stages.passes; ++p) plan.items[m.stages.smoothing(p)] = m.built_count;
+  plan.items[m.stages.normals()] = m.built_count;
+  plan.items[m.stages.spray_update()] = m.built_count;
+  plan.items[m.stages.spray_plan()] = 1;
+  plan.items[m.stages.spray_emit()] = m.built_count;
+  return plan;
+}
+
+Status WaveInstance::end_build(FrameGeometry& out) {
+  Impl& m = *impl_;
+  if (!m.building) return Status(StatusCode::invalid_argument, "end_build without begin_build");
+  m.building = false;
+  FrameStats& st = out.stats;
+  st.lines_total = m.settings.lines;
+  st.lines_built = m.built_count;
+  st.vertices = uint32_t(out.vertices.size());
+  st.triangles = uint32_t(out.indices.size() / 3);
+  st.sprites = uint32_t(out.sprites.size());
+  st.advance_ms = m.last_advance_ms;
+  return {};
+}
+
+}  // namespace breakwave

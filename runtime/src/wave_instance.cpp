@@ -1,0 +1,232 @@
+// WaveInstance: creation (validation, per-frame outline preparation, buffer sizing),
+// time keeping and the serial / parallel drivers of the build stages.
+#include "breakwave/wave_instance.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <barrier>
+#include <chrono>
+#include <cmath>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "wave_instance_impl.hpp"
+
+namespace breakwave {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+Status validate(const WaveSettings& s) {
+  const auto bad = [](std::string m) { return Status(StatusCode::invalid_argument, std::move(m)); };
+  if (s.lines < 1 || s.lines > 65536) return bad("lines must be in [1, 65536]");
+  if (!std::isfinite(s.line_spacing) || !(s.line_spacing > 0)) return bad("line_spacing must be > 0");
+  if (!std::isfinite(s.world_scale) || !(s.world_scale > 0) || s.world_scale > 1e6)
+    return bad("world_scale must be in (0, 1e6]");
+  if (!std::isfinite(s.tick_hz) || !(s.tick_hz > 0) || s.tick_hz > 10000) return bad("tick_hz must be in (0, 10000]");
+  if (!std::isfinite(s.ds) || s.ds < 0 || s.ds > 1e9) return bad("ds must be in [0, 1e9] (0 = real time)");
+  if (Status st = validate_noise_settings(s.noise); !st.ok()) return st;
+  if (Status st = validate_spray_settings(s.spray); !st.ok()) return st;
+  if (!std::isfinite(s.smoothing.weight) || s.smoothing.weight < 0 || s.smoothing.weight > 1)
+    return bad("smoothing.weight must be in [0, 1]");
+  if (s.smoothing.passes > 16) return bad("smoothing.passes must be at most 16");
+  if (!std::isfinite(s.lod.decimation_tolerance) || s.lod.decimation_tolerance < 0)
+    return bad("lod.decimation_tolerance must be >= 0");
+  if (!std::isfinite(s.lod.thinning_distance) || s.lod.thinning_distance < 0)
+    return bad("lod.thinning_distance must be >= 0");
+  const uint32_t t = s.lod.max_thinning;
+  if (t < 1 || t > 64 || (t & (t - 1))) return bad("lod.max_thinning must be a power of two in [1, 64]");
+  return {};
+}
+
+}  // namespace
+
+WaveSettings default_wave_settings() { return WaveSettings{}; }
+
+WaveInstance::WaveInstance() : impl_(std::make_unique<Impl>()) {}
+WaveInstance::~WaveInstance() = default;
+
+Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset, const WaveSettings& settings) {
+  if (!asset) return Status(StatusCode::invalid_argument, "create: asset is null");
+  if (Status s = validate(settings); !s.ok()) return s;
+  const AssetMetadata& meta = asset->metadata();
+  const size_t F = asset->frame_count();
+  if (F == 0) return Status(StatusCode::invalid_argument, "create: asset has no frames");
+  if (F > UINT32_MAX / 2) return Status(StatusCode::invalid_argument, "create: asset has too many frames");
+  if (!(meta.frame_interval > 0) || !std::isfinite(meta.frame_interval))
+    return Status(StatusCode::invalid_argument, "create: asset frame_interval must be > 0");
+  try {
+    WaveInstancePtr inst(new WaveInstance());
+    Impl& m = *inst->impl_;
+    m.asset = std::move(asset);
+    m.settings = settings;
+    m.stages.passes = settings.smoothing.passes;
+    m.scale = settings.world_scale;
+    m.z_step = settings.line_spacing * settings.world_scale;
+    m.tick_seconds = 1.0 / settings.tick_hz;
+    const double time_scale = std::sqrt(double(settings.world_scale));  // Froude: t x sqrt(lambda)
+    m.ds = settings.ds > 0 ? settings.ds : m.tick_seconds / (meta.frame_interval * time_scale);
+    if (!std::isfinite(m.ds) || m.ds > 1e9)
+      return Status(StatusCode::invalid_argument, "create: the real-time rate ds is out of range");
+
+    LineSamplerSettings ls;
+    ls.lines = settings.lines;
+    ls.frames = uint32_t(F);
+    ls.ds = m.ds;
+    ls.dk = settings.dk;
+    ls.noise = settings.noise;
+    ls.seed = settings.seed;
+    Result<LineSampler> sampler = LineSampler::create(ls);
+    if (!sampler) return sampler.status();
+    m.sampler = std::move(sampler).value();
+    Result<SpraySystem> spray = SpraySystem::create(settings.spray, settings.lines, m.asset->max_splash_particles(),
+                                                    settings.seed, m.tick_seconds, time_scale);
+    if (!spray) return spray.status();
+    m.spray = std::move(spray).value();
+
+    // Outlines of every stored frame: decimated once, in world units, with bounding boxes.
+    std::vector<uint8_t> keep;
+    std::vector<std::pair<uint32_t, uint32_t>> stack;
+    m.frame_offset.resize(F + 1);
+    m.frame_box.resize(F);
+    for (size_t f = 0; f < F; ++f) {
+      const std::span<const Vec2f> in = m.asset->frame(f).outline;
+      decimate_outline(in, settings.lod.decimation_tolerance, keep, stack);
+      m.frame_offset[f] = uint32_t(m.points.size());
+      Box2 box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+      for (size_t i = 0; i < in.size(); ++i) {
+        if (!keep[i]) continue;
+        const Vec2f p{in[i].x * m.scale, in[i].y * m.scale};
+        m.points.push_back(p);
+        box = {std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x), std::max(box.y1, p.y)};
+      }
+      if (in.empty()) box = {};
+      m.frame_box[f] = box;
+      m.max_vertices = std::max(m.max_vertices, m.points.size() - m.frame_offset[f]);
+    }
+    m.frame_offset[F] = uint32_t(m.points.size());
+
+    const size_t n = settings.lines, V = n * m.max_vertices;
+    m.candidates.resize(n);
+    m.pair_visible.resize(n);
+    m.built.resize(n);
+    m.vbase.resize(n + 1);
+    m.strip_after.resize(n);
+    m.strip_first.resize(n);
+    m.tri_base.resize(n + 1);
+    m.edge_base.resize(n + 1);
+    m.edges.resize(n > 1 ? (n - 1) * 2 * m.max_vertices : 0);
+    for (auto* v : {&m.px, &m.py, &m.qx, &m.qy}) v->resize(V);
+    m.sprite_count.resize(n);
+    m.sprite_base.resize(n);
+    m.last_frame.assign(n, 0);
+    m.serial.impl_->reserve(m.max_vertices);
+    return inst;
+  } catch (const std::bad_alloc&) {
+    return Status(StatusCode::out_of_memory, "create: out of memory (lines x outline vertices too large?)");
+  }
+}
+
+Status WaveInstance::advance(double seconds) {
+  Impl& m = *impl_;
+  if (!std::isfinite(seconds) || seconds < 0 || seconds > 600)
+    return Status(StatusCode::invalid_argument, "advance: seconds must be in [0, 600]");
+  const auto t0 = Clock::now();
+  // Integer ticks plus a remainder below one tick: no float accumulates over hours. The
+  // 1e-9 absorbs the round-off of seconds * tick_hz for steps that are whole ticks.
+  m.remainder += seconds;
+  const double whole = std::floor(m.remainder * m.settings.tick_hz + 1e-9);
+  m.remainder = std::max(0.0, m.remainder - whole * m.tick_seconds);
+  m.sampler.step(uint64_t(whole));
+  m.last_advance_ms = ms_since(t0);
+  return {};
+}
+
+Status WaveInstance::build(const View& view, FrameGeometry& out) {
+  Impl& m = *impl_;
+  auto t0 = Clock::now();
+  Result<BuildPlan> plan = begin_build(view, out);
+  if (!plan) return plan.status();
+  const BuildPlan& p = plan.value();
+  const StageLayout& L = m.stages;
+  double tiling = 0, smoothing = 0, normals = 0, spray = 0;
+  for (uint32_t s = 0; s < p.stage_count; ++s) {
+    run_stage(s, 0, p.items[s], m.serial, out);
+    const double dt = ms_since(t0);
+    t0 = Clock::now();
+    if (s <= L.tiling()) tiling += dt;  // culling and positions count as tiling
+    else if (s < L.normals()) smoothing += dt;
+    else if (s == L.normals()) normals += dt;
+    else spray += dt;
+  }
+  Status st = end_build(out);
+  out.stats.tiling_ms = tiling;
+  out.stats.smoothing_ms = smoothing;
+  out.stats.normals_ms = normals;
+  out.stats.spray_ms = spray;
+  return st;
+}
+
+Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32_t threads) {
+  threads = std::clamp<uint32_t>(threads, 1, 64);
+  if (threads == 1) return build(view, out);
+  Result<BuildPlan> plan = begin_build(view, out);
+  if (!plan) return plan.status();
+  const BuildPlan p = plan.value();
+  try {
+    std::vector<BuildWorker> workers;
+    for (uint32_t i = 0; i < threads; ++i) workers.push_back(make_worker());
+    std::atomic<uint32_t> next{0};
+    uint32_t stage = 0;
+    std::barrier sync(threads, [&]() noexcept {
+      ++stage;
+      next.store(0);
+    });
+    const auto work = [&](uint32_t id) {
+      while (stage < p.stage_count) {
+        const uint32_t items = p.items[stage], chunk = std::max<uint32_t>(1, items / (4 * threads));
+        for (uint32_t b; (b = next.fetch_add(chunk)) < items;)
+          run_stage(stage, b, std::min(items, b + chunk), workers[id], out);
+        sync.arrive_and_wait();
+      }
+    };
+    std::vector<std::jthread> pool;
+    pool.reserve(threads - 1);
+    uint32_t started = 1;
+    try {
+      for (; started < threads; ++started) pool.emplace_back(work, started);
+    } catch (const std::system_error&) {
+      // Fewer threads than asked: the missing ones leave the barrier, the rest do the work.
+      for (uint32_t i = started; i < threads; ++i) sync.arrive_and_drop();
+    }
+    work(0);
+  } catch (const std::bad_alloc&) {
+    end_build(out);
+    return Status(StatusCode::out_of_memory, "build_parallel: out of memory");
+  }
+  return end_build(out);
+}
+
+BuildWorker WaveInstance::make_worker() const {
+  BuildWorker w;
+  w.impl_->reserve(impl_->max_vertices);
+  return w;
+}
+
+const WaveSettings& WaveInstance::settings() const { return impl_->settings; }
+uint64_t WaveInstance::ticks() const { return impl_->sampler.tick(); }
+double WaveInstance::time_seconds() const {
+  return double(impl_->sampler.tick()) * impl_->tick_seconds + impl_->remainder;
+}
+double WaveInstance::base_rate() const { return impl_->ds; }
+uint32_t WaveInstance::line_frame(uint32_t line) const {
+  return line < impl_->settings.lines ? impl_->sampler.frame(line) : 0;
+}
+const SpraySystem& WaveInstance::spray() const { return impl_->spray; }
+
+}  // namespace breakwave

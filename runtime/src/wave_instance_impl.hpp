@@ -1,0 +1,99 @@
+// WaveInstance internals shared by its source files (not installed).
+#pragma once
+
+#include <vector>
+
+#include "breakwave/line_sampler.hpp"
+#include "breakwave/spray.hpp"
+#include "breakwave/tiling.hpp"
+#include "breakwave/wave_instance.hpp"
+
+namespace breakwave {
+
+struct BuildWorker::Impl {
+  TilingScratch tiling;
+  // Sums of a vertex's tiling neighbours on the previous / next built line, and their counts.
+  std::vector<float> prev_x, prev_y, next_x, next_y;
+  std::vector<uint32_t> prev_n, next_n;
+  void reserve(size_t max_vertices);
+};
+
+struct Box2 {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// Stage numbering of a build (see BuildPlan): fixed stages around the smoothing passes.
+struct StageLayout {
+  uint32_t passes = 1;
+  uint32_t positions() const { return 0; }
+  uint32_t tiling() const { return 1; }
+  uint32_t smoothing(uint32_t pass) const { return 2 + pass; }
+  uint32_t normals() const { return 2 + passes; }
+  uint32_t spray_update() const { return 3 + passes; }
+  uint32_t spray_plan() const { return 4 + passes; }
+  uint32_t spray_emit() const { return 5 + passes; }
+  uint32_t count() const { return 6 + passes; }
+};
+
+struct WaveInstance::Impl {
+  std::shared_ptr<const Asset> asset;
+  WaveSettings settings;
+  LineSampler sampler;
+  SpraySystem spray;
+  StageLayout stages;
+  double tick_seconds = 1.0 / 60, remainder = 0, ds = 0;
+  double last_advance_ms = 0;
+  float scale = 1, z_step = 0.02f;
+
+  // Outlines of every stored frame, scaled to world units and decimated once at create.
+  std::vector<Vec2f> points;
+  std::vector<uint32_t> frame_offset;  // frame f: points[frame_offset[f] .. frame_offset[f+1])
+  std::vector<Box2> frame_box;
+  size_t max_vertices = 0;
+
+  // Per-build state, sized at create.
+  std::vector<uint32_t> candidates;    // lines after thinning
+  std::vector<uint8_t> pair_visible;   // candidate pair j .. j+1 in view
+  std::vector<uint32_t> built;         // built lines, ascending
+  std::vector<uint32_t> vbase;         // first vertex of each built line (+ total)
+  std::vector<int32_t> strip_after;    // strip between built b and b + 1, or -1
+  std::vector<uint32_t> strip_first;   // built index of each strip's first line
+  std::vector<uint32_t> tri_base, edge_base;
+  std::vector<CrossEdge> edges;
+  std::vector<float> px, py, qx, qy;   // positions, double-buffered across smoothing passes
+  std::vector<uint32_t> sprite_count, sprite_base;
+  std::vector<uint32_t> last_frame;    // per line: the frame spray last saw (wrap detection)
+  uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
+  bool building = false;
+  BuildWorker serial;
+
+  std::span<const Vec2f> outline(uint32_t frame) const {
+    return {points.data() + frame_offset[frame], frame_offset[frame + 1] - frame_offset[frame]};
+  }
+  std::span<const Vec2f> line_outline(uint32_t built_index) const {
+    return outline(sampler.frame(built[built_index]));
+  }
+  float line_z(uint32_t built_index) const { return float(built[built_index]) * z_step; }
+  // Positions after `passes` smoothing passes live in P when passes is even, else in Q.
+  const float* final_x() const { return stages.passes % 2 ? qx.data() : px.data(); }
+  const float* final_y() const { return stages.passes % 2 ? qy.data() : py.data(); }
+
+  void stage_positions(uint32_t begin, uint32_t end);
+  void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
+  void stage_smoothing(uint32_t pass, uint32_t begin, uint32_t end, BuildWorker::Impl& w);
+  void stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
+  void stage_spray_update(uint32_t begin, uint32_t end);
+  void stage_spray_plan(FrameGeometry& out);
+  void stage_spray_emit(uint32_t begin, uint32_t end, FrameGeometry& out);
+  // Sums the tiling neighbours of built line b's vertices from positions (sx, sy).
+  void gather_neighbours(uint32_t b, const float* sx, const float* sy, BuildWorker::Impl& w) const;
+};
+
+// Douglas-Peucker: keeps the points of `in` needed to stay within `tolerance`; endpoints kept.
+void decimate_outline(std::span<const Vec2f> in, float tolerance, std::vector<uint8_t>& keep,
+                      std::vector<std::pair<uint32_t, uint32_t>>& stack);
+
+// True when the box [lo, hi] lies wholly outside one plane of the clip volume of `m`.
+bool box_outside_frustum(const std::array<float, 16>& m, const float lo[3], const float hi[3]);
+
+}  // namespace breakwave
