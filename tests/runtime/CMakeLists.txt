@@ -8,3 +8,9 @@ breakwave_test(runtime_line_sampler_test SOURCES line_sampler_test.cpp LIBS brea
 breakwave_test(runtime_tiling_test SOURCES tiling_test.cpp LIBS breakwave::runtime LABELS unit)
 breakwave_test(runtime_wave_instance_test SOURCES wave_instance_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
+breakwave_test(runtime_allocation_test SOURCES allocation_test.cpp
+               LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
+breakwave_test(runtime_spray_test SOURCES spray_test.cpp
+               LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
+breakwave_test(runtime_extremes_test SOURCES extremes_test.cpp
+               LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)

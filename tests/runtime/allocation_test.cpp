@@ -1,0 +1,66 @@
+// advance() and build() allocate nothing in steady state: every global operator new in this
+// executable is counted.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "breakwave/wave_instance.hpp"
+#include "instance_helpers.hpp"
+#include "synthetic_asset.hpp"
+
+namespace {
+std::atomic<uint64_t> g_allocations{0};  // test instrumentation only
+
+void* counted(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return counted(n); }
+void* operator new[](std::size_t n) { return counted(n); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { ++g_allocations; return std::malloc(n ? n : 1); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { ++g_allocations; return std::malloc(n ? n : 1); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+namespace breakwave {
+namespace {
+
+TEST(Allocation, SteadyStateAdvanceAndBuildAllocateNothing) {
+  auto asset = testing::make_synthetic_asset();
+  for (bool cull : {false, true}) {
+    WaveSettings s = default_wave_settings();
+    s.lines = 64;
+    s.smoothing.passes = 2;
+    s.lod.thinning_distance = cull ? 1.5f : 0.0f;
+    auto w = testing::make_instance(asset, s);
+    ASSERT_TRUE(w);
+    FrameGeometry g;
+    View v;
+    v.eye = {3, 1, 0};
+    BuildWorker worker = w->make_worker();
+    ASSERT_TRUE(w->build(v, g).ok());  // first use: buffers grow here
+    const uint64_t before = g_allocations.load();
+    for (int f = 0; f < 600; ++f) {  // ten seconds: lips, spray births and deaths, a wrap
+      ASSERT_TRUE(w->advance(1.0 / 60).ok());
+      ASSERT_TRUE(w->build(v, g).ok());
+      if (f % 100 == 0) {  // the job interface too
+        Result<BuildPlan> plan = w->begin_build(v, g);
+        ASSERT_TRUE(plan.ok());
+        for (uint32_t st = 0; st < plan->stage_count; ++st) w->run_stage(st, 0, plan->items[st], worker, g);
+        ASSERT_TRUE(w->end_build(g).ok());
+      }
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0u) << (cull ? "with thinning" : "all lines");
+    EXPECT_GT(g.stats.sprites, 0u);
+  }
+}
+
+}  // namespace
+}  // namespace breakwave
