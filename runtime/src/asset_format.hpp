@@ -43,7 +43,7 @@ inline constexpr uint32_t kFramesPerChunk = 32;
 inline constexpr uint32_t kMaxFramesPerChunk = 1024;
 inline constexpr uint64_t kMaxFrames = uint64_t(1) << 20;
 inline constexpr uint64_t kMaxChunkRawBytes = uint64_t(16) << 20;  // one decompressed chunk
-inline constexpr uint64_t kMaxTotalRawBytes = uint64_t(512) << 20;  // all chunks together
+inline constexpr uint64_t kMaxTotalRawBytes = uint64_t(256) << 20;  // all chunks together
 inline constexpr int kZstdLevel = 19;  // fixed, so the same input gives the same bytes
 // Quantized coordinates are integers in [0, kMaxUnits] steps of `step` from `origin`.
 inline constexpr int64_t kMaxUnits = int64_t(1) << 30;

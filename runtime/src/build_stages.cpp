@@ -6,12 +6,12 @@
 
 namespace breakwave {
 
+constexpr size_t kStripCacheSize = 512;  // direct-mapped
+
 void BuildWorker::Impl::reserve(size_t n) {
   tiling.reserve(n);
-  for (auto* v : {&prev_x, &prev_y, &next_x, &next_y})
-    if (v->size() < n) v->resize(n);
-  for (auto* v : {&prev_n, &next_n})
-    if (v->size() < n) v->resize(n);
+  if (strip_cache.size() < kStripCacheSize) strip_cache.resize(kStripCacheSize);
+  if (nb.size() < n) nb.resize(n);
 }
 
 BuildWorker::BuildWorker() : impl_(std::make_unique<Impl>()) {}
@@ -31,12 +31,45 @@ void WaveInstance::Impl::stage_positions(uint32_t begin, uint32_t end) {
   }
 }
 
+namespace {
+
+// Two outlines from the same stored frame: vertex i joins vertex i, two triangles per quad
+// (the same orientation as tile_strip's).
+void tile_same_frame(uint32_t n, uint32_t base_a, uint32_t base_b, uint32_t* tri, CrossEdge* edge) {
+  *edge++ = {0, 0};
+  for (uint32_t i = 0; i + 1 < n; ++i) {
+    const uint32_t a = base_a + i, b = base_b + i;
+    tri[0] = a, tri[1] = b, tri[2] = a + 1;
+    tri[3] = a + 1, tri[4] = b, tri[5] = b + 1;
+    tri += 6;
+    *edge++ = {i + 1, i};
+    *edge++ = {i + 1, i + 1};
+  }
+}
+
+}  // namespace
+
 void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out) {
   const TilingOptions options{settings.tiling_weights, true};
   for (uint32_t s = begin; s < end; ++s) {
     const uint32_t b = strip_first[s];
-    tile_strip(line_outline(b), line_outline(b + 1), vbase[b], vbase[b + 1], options, w.tiling,
-               out.indices.data() + size_t(3) * tri_base[s], edges.data() + edge_base[s]);
+    const uint32_t fa = sampler.frame(built[b]), fb = sampler.frame(built[b + 1]);
+    uint32_t* tri = out.indices.data() + size_t(3) * tri_base[s];
+    CrossEdge* edge = edges.data() + edge_base[s];
+    BuildWorker::Impl::CachedStrip& c = w.strip_cache[(fa * 2654435761u ^ fb * 40503u) % w.strip_cache.size()];
+    if (c.build == build_number && c.frame_a == fa && c.frame_b == fb) {
+      // The vertices of a strip's two lines are contiguous, so one offset moves the whole copy.
+      const uint32_t delta = vbase[b] - vbase[strip_first[c.strip]];
+      const uint32_t* from = out.indices.data() + size_t(3) * tri_base[c.strip];
+      for (uint32_t i = 0, n = 3 * (tri_base[s + 1] - tri_base[s]); i < n; ++i) tri[i] = from[i] + delta;
+      std::copy(edges.data() + edge_base[c.strip], edges.data() + edge_base[c.strip + 1], edge);
+      continue;
+    }
+    if (fa == fb && !outline(fa).empty())
+      tile_same_frame(uint32_t(outline(fa).size()), vbase[b], vbase[b + 1], tri, edge);
+    else
+      tile_strip(outline(fa), outline(fb), vbase[b], vbase[b + 1], options, w.tiling, tri, edge);
+    c = {build_number, fa, fb, s};
   }
 }
 

@@ -105,6 +105,7 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
     return Status(StatusCode::out_of_memory, "out of memory sizing the frame geometry");
   }
   m.building = true;
+  ++m.build_number;
 
   BuildPlan plan;
   plan.stage_count = m.stages.count();

@@ -22,22 +22,21 @@ void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker
     for (uint32_t i = 0; i < n; ++i) {
       const uint32_t i0 = i > 0 ? i - 1 : i, i1 = i + 1 < n ? i + 1 : i;
       const float ax = x[i1] - x[i0], ay = y[i1] - y[i0];  // along the outline
-      float cx, cy, cz;                                    // across the lines
-      if (w.prev_n[i] == 0 && w.next_n[i] == 0) {
-        cx = 0, cy = 0, cz = 1;
-      } else {
-        const float inv_p = w.prev_n[i] ? 1.0f / float(w.prev_n[i]) : 0.0f;
-        const float inv_n = w.next_n[i] ? 1.0f / float(w.next_n[i]) : 0.0f;
-        const float pxm = w.prev_n[i] ? w.prev_x[i] * inv_p : x[i], pym = w.prev_n[i] ? w.prev_y[i] * inv_p : y[i];
-        const float nxm = w.next_n[i] ? w.next_x[i] * inv_n : x[i], nym = w.next_n[i] ? w.next_y[i] * inv_n : y[i];
-        cx = nxm - pxm, cy = nym - pym;
-        cz = (w.next_n[i] ? z_next : z) - (w.prev_n[i] ? z_prev : z);
-      }
+      // Across: (mean on the next line) - (mean on the previous line), each side falling back to
+      // the vertex itself, scaled by both counts so no division is needed (only the direction counts).
+      const BuildWorker::Impl::Neighbours& g = w.nb[i];
+      const float cp = g.prev_n ? float(g.prev_n) : 1.0f, cn = g.next_n ? float(g.next_n) : 1.0f;
+      const float spx = g.prev_n ? g.prev_x : x[i], spy = g.prev_n ? g.prev_y : y[i];
+      const float snx = g.next_n ? g.next_x : x[i], sny = g.next_n ? g.next_y : y[i];
+      float cx = snx * cp - spx * cn, cy = sny * cp - spy * cn;
+      float cz = ((g.next_n ? z_next : z) - (g.prev_n ? z_prev : z)) * cp * cn;
+      if (g.prev_n == 0 && g.next_n == 0) cx = 0, cy = 0, cz = 1;
       // n = across x along (counter-clockwise seen from outside: up for a flat sea).
-      float nx = cy * 0.0f - cz * ay, ny = cz * ax - cx * 0.0f, nz = cx * ay - cy * ax;
-      const float len = std::sqrt(nx * nx + ny * ny + nz * nz);
-      if (len > 1e-20f && std::isfinite(len)) {
-        nx /= len, ny /= len, nz /= len;
+      float nx = -cz * ay, ny = cz * ax, nz = cx * ay - cy * ax;
+      const float len2 = nx * nx + ny * ny + nz * nz;
+      if (len2 > 1e-30f && len2 < 1e30f) {
+        const float inv = 1.0f / std::sqrt(len2);
+        nx *= inv, ny *= inv, nz *= inv;
       } else {
         nx = 0, ny = 1, nz = 0;
       }

@@ -7,28 +7,44 @@ namespace breakwave {
 
 void WaveInstance::Impl::gather_neighbours(uint32_t b, const float* sx, const float* sy,
                                            BuildWorker::Impl& w) const {
+  // The tiling edges of a strip form a monotone staircase (both ends non-decreasing) that
+  // visits every vertex of both outlines, so the edges of one vertex are one consecutive run:
+  // sum each run in registers and store it once (no read-modify-write chains through memory).
   const uint32_t n = vbase[b + 1] - vbase[b];
-  for (uint32_t i = 0; i < n; ++i) {
-    w.prev_x[i] = w.prev_y[i] = w.next_x[i] = w.next_y[i] = 0;
-    w.prev_n[i] = w.next_n[i] = 0;
-  }
-  if (b > 0 && strip_after[b - 1] >= 0) {  // strip (b-1, b): this line is its second outline
+  BuildWorker::Impl::Neighbours* nb = w.nb.data();
+  if (b > 0 && strip_after[b - 1] >= 0 && n > 0) {  // strip (b-1, b): this line is its second outline
     const uint32_t s = uint32_t(strip_after[b - 1]), other = vbase[b - 1];
-    for (uint32_t e = edge_base[s]; e < edge_base[s + 1]; ++e) {
-      const CrossEdge c = edges[e];
-      w.prev_x[c.b] += sx[other + c.a];
-      w.prev_y[c.b] += sy[other + c.a];
-      ++w.prev_n[c.b];
+    const CrossEdge* e = edges.data() + edge_base[s];
+    const CrossEdge* end = edges.data() + edge_base[s + 1];
+    while (e < end) {
+      const uint32_t v = e->b;
+      float x = 0, y = 0;
+      uint32_t count = 0;
+      for (; e < end && e->b == v; ++e, ++count) {
+        x += sx[other + e->a];
+        y += sy[other + e->a];
+      }
+      nb[v].prev_x = x, nb[v].prev_y = y, nb[v].prev_n = count;
     }
+  } else {
+    for (uint32_t i = 0; i < n; ++i) nb[i].prev_x = nb[i].prev_y = 0, nb[i].prev_n = 0;
   }
-  if (strip_after[b] >= 0) {  // strip (b, b+1): this line is its first outline
+  if (strip_after[b] >= 0 && n > 0) {  // strip (b, b+1): this line is its first outline
     const uint32_t s = uint32_t(strip_after[b]), other = vbase[b + 1];
-    for (uint32_t e = edge_base[s]; e < edge_base[s + 1]; ++e) {
-      const CrossEdge c = edges[e];
-      w.next_x[c.a] += sx[other + c.b];
-      w.next_y[c.a] += sy[other + c.b];
-      ++w.next_n[c.a];
+    const CrossEdge* e = edges.data() + edge_base[s];
+    const CrossEdge* end = edges.data() + edge_base[s + 1];
+    while (e < end) {
+      const uint32_t v = e->a;
+      float x = 0, y = 0;
+      uint32_t count = 0;
+      for (; e < end && e->a == v; ++e, ++count) {
+        x += sx[other + e->b];
+        y += sy[other + e->b];
+      }
+      nb[v].next_x = x, nb[v].next_y = y, nb[v].next_n = count;
     }
+  } else {
+    for (uint32_t i = 0; i < n; ++i) nb[i].next_x = nb[i].next_y = 0, nb[i].next_n = 0;
   }
 }
 
@@ -43,7 +59,8 @@ void WaveInstance::Impl::stage_smoothing(uint32_t pass, uint32_t begin, uint32_t
     gather_neighbours(b, sx, sy, w);
     const uint32_t base = vbase[b], n = vbase[b + 1] - base;
     for (uint32_t i = 0; i < n; ++i) {
-      const uint32_t count = w.prev_n[i] + w.next_n[i];
+      const BuildWorker::Impl::Neighbours& g = w.nb[i];
+      const uint32_t count = g.prev_n + g.next_n;
       const float x = sx[base + i], y = sy[base + i];
       if (count == 0) {
         dx[base + i] = x;
@@ -51,8 +68,8 @@ void WaveInstance::Impl::stage_smoothing(uint32_t pass, uint32_t begin, uint32_t
         continue;
       }
       const float inv = 1.0f / float(count);
-      dx[base + i] = x + weight * ((w.prev_x[i] + w.next_x[i]) * inv - x);
-      dy[base + i] = y + weight * ((w.prev_y[i] + w.next_y[i]) * inv - y);
+      dx[base + i] = x + weight * ((g.prev_x + g.next_x) * inv - x);
+      dy[base + i] = y + weight * ((g.prev_y + g.next_y) * inv - y);
     }
   }
 }

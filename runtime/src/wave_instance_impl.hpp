@@ -12,9 +12,19 @@ namespace breakwave {
 
 struct BuildWorker::Impl {
   TilingScratch tiling;
+  // Strips already tiled by this worker in this build, by (frame a, frame b): the tiling
+  // depends only on the two stored frames, and neighbouring lines often repeat a pair.
+  struct CachedStrip {
+    uint64_t build = 0;  // build number it belongs to (0 = empty)
+    uint32_t frame_a = 0, frame_b = 0, strip = 0;
+  };
+  std::vector<CachedStrip> strip_cache;
   // Sums of a vertex's tiling neighbours on the previous / next built line, and their counts.
-  std::vector<float> prev_x, prev_y, next_x, next_y;
-  std::vector<uint32_t> prev_n, next_n;
+  struct Neighbours {
+    float prev_x, prev_y, next_x, next_y;
+    uint32_t prev_n, next_n;
+  };
+  std::vector<Neighbours> nb;
   void reserve(size_t max_vertices);
 };
 
@@ -65,6 +75,7 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> last_frame;    // per line: the frame spray last saw (wrap detection)
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
   bool building = false;
+  uint64_t build_number = 0;          // counts begin_build calls; keys the workers' strip caches
   BuildWorker serial;
 
   std::span<const Vec2f> outline(uint32_t frame) const {

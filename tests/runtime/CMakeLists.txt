@@ -14,3 +14,10 @@ breakwave_test(runtime_spray_test SOURCES spray_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_extremes_test SOURCES extremes_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
+
+if(BREAKWAVE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+  add_executable(bench_runtime bench_runtime.cpp)
+  target_link_libraries(bench_runtime PRIVATE breakwave::runtime breakwave_runtime_synthetic benchmark::benchmark)
+  breakwave_warnings(bench_runtime)
+endif()
