@@ -1,9 +1,8 @@
 #version 330 core
 // Water: Schlick-Fresnel blend of the sky's reflection and the refracted scene below,
 // the latter absorbed by the thickness of water the ray crosses; a sun glint; foam.
-in vec3 v_world;
+in vec4 v_world_foam;  // xyz: world position, w: foam
 in vec3 v_normal;
-in float v_foam;
 uniform samplerCube u_sky;
 uniform sampler2D u_scene_color;   // sky + ground, rendered before the water
 uniform sampler2D u_scene_depth;
@@ -29,6 +28,8 @@ float linear_depth(float d) {
 }
 
 void main() {
+  vec3 v_world = v_world_foam.xyz;
+  float v_foam = v_world_foam.w;
   vec3 n = normalize(v_normal);
   vec3 v = normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;  // the inside of an overturning lip faces the camera

@@ -8,6 +8,7 @@
 #include <cstdlib>
 
 #include "breakwave/asset.hpp"
+#include "breakwave/engine/allocator_tuning.hpp"
 #include "breakwave/engine/camera.hpp"
 #include "breakwave/engine/context.hpp"
 #include "breakwave/engine/renderer.hpp"
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: %s WAVE.bwave [FRAMES]\n", argv[0]);
     return 2;
   }
+  breakwave::engine::keep_freed_memory_for_reuse();  // cheaper frames under software GL
   const long max_frames = argc > 2 ? std::strtol(argv[2], nullptr, 10) : 0;
 
   // 1. Load the asset once; any number of instances may share it.

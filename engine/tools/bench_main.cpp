@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "breakwave/engine/allocator_tuning.hpp"
 #include "breakwave/engine/camera.hpp"
 #include "breakwave/engine/context.hpp"
 #include "breakwave/engine/renderer.hpp"
@@ -104,6 +105,7 @@ int main(int argc, char** argv) {
   app.add_flag("--lean", lean, "lean water shader (no screen-space refraction)");
   app.add_flag("--no-spray", no_spray, "do not draw spray sprites");
   CLI11_PARSE(app, argc, argv);
+  engine::keep_freed_memory_for_reuse();  // llvmpipe allocates per draw; see the header
 
   int width = 0, height = 0;
   if (!parse_size(size_text, width, height)) {
@@ -175,9 +177,21 @@ int main(int argc, char** argv) {
   engine::Image picture;
   const int total = warmup + frames;
   const int save_at = png_frame < 0 ? frames - 1 : std::min(png_frame, frames - 1);
+  // CPU time of every thread (llvmpipe's rasterizer threads included): steadier than wall
+  // time when other work shares the cores.
+  auto cpu_seconds = [] {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+  };
   Clock::time_point measured_start = Clock::now();
+  double cpu_start = cpu_seconds();
   for (int f = 0; f < total; ++f) {
-    if (f == warmup) measured_start = Clock::now();
+    if (f == warmup) {
+      measured_start = Clock::now();
+      cpu_start = cpu_seconds();
+    }
     const auto frame_start = Clock::now();
     auto t = Clock::now();
     if (Status s = wave.advance(1.0 / fps_step); !s.ok()) {
@@ -215,6 +229,7 @@ int main(int argc, char** argv) {
   }
   const double measured_s = std::chrono::duration<double>(Clock::now() - measured_start).count();
   const double fps = static_cast<double>(frames) / measured_s;
+  const double cpu_ms_per_frame = 1000.0 * (cpu_seconds() - cpu_start) / static_cast<double>(frames);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double peak_mib = static_cast<double>(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
@@ -232,6 +247,7 @@ int main(int argc, char** argv) {
   std::printf("  triangles/frame  median %.0f  max %.0f\n", tri.median, tri.max);
   std::printf("  sprites/frame    median %.0f  max %.0f\n", spr.median, spr.max);
   std::printf("  fps %.1f (sustained: %d frames in %.2f s)\n", fps, frames, measured_s);
+  std::printf("  cpu time %.2f ms/frame (all threads)\n", cpu_ms_per_frame);
   std::printf("  peak memory %.1f MiB (max resident set)\n", peak_mib);
 
   if (!json_path.empty()) {
@@ -252,7 +268,7 @@ int main(int argc, char** argv) {
     }
     out << "  },\n  \"triangles_per_frame\": {\"median\": " << tri.median << ", \"max\": " << tri.max << "},\n";
     out << "  \"sprites_per_frame\": {\"median\": " << spr.median << ", \"max\": " << spr.max << "},\n";
-    out << "  \"fps\": " << fps << ",\n  \"peak_memory_mib\": " << peak_mib << "\n}\n";
+    out << "  \"fps\": " << fps << ",\n  \"cpu_ms_per_frame\": " << cpu_ms_per_frame << ",\n  \"peak_memory_mib\": " << peak_mib << "\n}\n";
     out.close();
     if (!out) {
       std::fprintf(stderr, "breakwave-bench: %s: cannot write JSON\n", json_path.c_str());

@@ -13,6 +13,7 @@
 #include <memory>
 #include <string>
 
+#include "breakwave/engine/allocator_tuning.hpp"
 #include "breakwave/engine/camera.hpp"
 #include "breakwave/engine/context.hpp"
 #include "breakwave/engine/renderer.hpp"
@@ -114,6 +115,7 @@ int main(int argc, char** argv) {
   app.add_option("--screenshot", screenshot_path, "write the last frame to this PNG on exit");
   app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
   CLI11_PARSE(app, argc, argv);
+  engine::keep_freed_memory_for_reuse();  // llvmpipe allocates per draw; see the header
 
   int width = 0, height = 0;
   if (!parse_size(size_text, width, height)) {
