@@ -22,14 +22,9 @@ target_include_directories(breakwave_engine PUBLIC
 target_link_libraries(breakwave_engine PUBLIC breakwave::runtime SDL2::SDL2 OpenGL::OpenGL OpenGL::EGL)
 breakwave_warnings(breakwave_engine)
 
-# The tools' frame source (asset playback or the synthetic wave), shared by play and bench.
-# TEMPORARY: asset playback is compiled in once the runtime's WaveInstance is implemented.
-file(GLOB BREAKWAVE_WAVE_INSTANCE_SOURCE ${PROJECT_SOURCE_DIR}/runtime/src/wave_instance*.cpp)
+# The tools' frame source (an asset file or the synthetic asset), shared by play and bench.
 add_library(breakwave_tool_support STATIC tools/wave_source.cpp)
 target_link_libraries(breakwave_tool_support PUBLIC breakwave::engine)
-if(BREAKWAVE_WAVE_INSTANCE_SOURCE)
-  target_compile_definitions(breakwave_tool_support PRIVATE BREAKWAVE_TOOLS_HAVE_WAVE_INSTANCE=1)
-endif()
 breakwave_warnings(breakwave_tool_support)
 
 add_executable(breakwave-play tools/play_main.cpp)
@@ -41,10 +36,8 @@ target_link_libraries(breakwave-bench PRIVATE breakwave_tool_support CLI11::CLI1
 breakwave_warnings(breakwave-bench)
 
 # The embedding example, built here too so it cannot rot (CI also builds it against the
-# installed package). TEMPORARY guard: it needs the runtime's WaveInstance.
-if(BREAKWAVE_WAVE_INSTANCE_SOURCE)
-  add_subdirectory(examples)
-endif()
+# installed package).
+add_subdirectory(examples)
 
 install(TARGETS breakwave_engine EXPORT breakwaveEngineTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -94,6 +94,48 @@ void make_synthetic_frame(const SyntheticWave& w, double t, FrameGeometry& out) 
   out.stats.sprites = w.sprites;
 }
 
+AssetData synthetic_asset(const SyntheticWave& w, uint32_t frames, uint32_t samples) {
+  frames = std::max(frames, 2u);
+  samples = std::max(samples, 2u);
+  AssetData data;
+  const double interval = 1.0 / 30.0;
+  const float x_end = shore_x(w);
+  const float wavelength = 0.5f * (x_end - w.x_min);
+  data.meta.scene_name = "synthetic";
+  data.meta.particle_spacing = 0.01;
+  data.meta.frame_interval = interval;
+  data.meta.domain_min = {w.x_min, -w.depth};
+  data.meta.domain_max = {w.x_max, w.height + 0.1f};
+  data.meta.wavemaker_period = interval * frames;
+  data.meta.wave_height = w.height;
+  data.meta.loop_start = 0;
+  data.meta.loop_end = frames;
+  data.meta.tool_version = "breakwave-engine synthetic";
+  data.ground_profile = synthetic_ground_profile(w);
+  data.frames.resize(frames);
+  for (uint32_t f = 0; f < frames; ++f) {
+    // One wavelength of travel per segment: the last frame leads back into the first.
+    const float phase = static_cast<float>(f) / static_cast<float>(frames);
+    AssetFrame& frame = data.frames[f];
+    frame.outline.resize(samples);
+    for (uint32_t i = 0; i < samples; ++i) {
+      const float x = w.x_min + (x_end - w.x_min) * static_cast<float>(i) / static_cast<float>(samples - 1);
+      const float u = 0.5f + 0.5f * std::cos(2.0f * kPi * ((x - w.x_min) / wavelength - phase));
+      frame.outline[i] = {x, w.height * (u * u * u * u - 0.25f)};  // steep crests, flat troughs
+    }
+    // Splash candidates just ahead of each crest (two crests in view), ids stable per slot.
+    for (uint32_t crest = 0; crest < 2; ++crest) {
+      const float cx = w.x_min + wavelength * (static_cast<float>(crest) + phase);
+      for (uint32_t j = 0; j < 12; ++j) {
+        const float jitter = unit(w.seed, crest * 12 + j, 5);
+        frame.splash.push_back({crest * 12 + j, cx + 0.02f * static_cast<float>(j % 4), w.height * (0.7f + 0.2f * jitter),
+                                0.5f + 0.3f * jitter, 1.0f + 1.5f * jitter});
+      }
+    }
+  }
+  return data;
+}
+
 std::vector<Vec2f> synthetic_ground_profile(const SyntheticWave& w) {
   const float toe = w.x_min + 0.6f * (w.x_max - w.x_min);
   // Past the shoreline the slope rises to a quarter of the depth above still water.

@@ -90,7 +90,12 @@ int main(int argc, char** argv) {
   double fps_step = 60.0;
   bool no_render = false, lean = false, no_spray = false;
   app.add_option("asset", source_options.asset_path, "wave asset (.bwave)");
-  app.add_flag("--synthetic", source_options.synthetic, "play the engine's procedural wave instead of an asset");
+  app.add_flag("--synthetic", source_options.synthetic, "play the engine's small procedural asset instead of a file");
+  app.add_option("--decimate", source_options.decimation_tolerance, "LOD: outline decimation tolerance [m], 0 = off")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--thin-distance", source_options.thinning_distance,
+                 "LOD: beyond this distance [m] use every 2nd line, beyond twice it every 4th...; 0 = off")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--frames", frames, "frames to measure (after the warm-up)")->check(CLI::Range(1, 10000000));
   app.add_option("--warmup", warmup, "frames played before measuring")->check(CLI::Range(0, 1000000));
   app.add_option("--lines", source_options.lines, "parallel 2D lines along z")->check(CLI::Range(1, 65536));

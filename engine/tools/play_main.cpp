@@ -106,7 +106,12 @@ int main(int argc, char** argv) {
   int max_frames = 0;
   bool no_vsync = false;
   app.add_option("asset", source_options.asset_path, "wave asset (.bwave)");
-  app.add_flag("--synthetic", source_options.synthetic, "play the engine's procedural wave instead of an asset");
+  app.add_flag("--synthetic", source_options.synthetic, "play the engine's small procedural asset instead of a file");
+  app.add_option("--decimate", source_options.decimation_tolerance, "LOD: outline decimation tolerance [m], 0 = off")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--thin-distance", source_options.thinning_distance,
+                 "LOD: beyond this distance [m] use every 2nd line, beyond twice it every 4th...; 0 = off")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--lines", source_options.lines, "parallel 2D lines along z")->check(CLI::Range(1, 4096));
   app.add_option("--seed", source_options.seed, "instance seed");
   app.add_option("--scale", source_options.world_scale, "world scale lambda (Froude)")->check(CLI::PositiveNumber);

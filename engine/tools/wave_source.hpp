@@ -1,5 +1,5 @@
-// Where the tools get their frames: a baked asset played by the runtime's WaveInstance,
-// or (--synthetic) the engine's procedural stand-in, behind one small interface.
+// Where the tools get their frames: a baked asset, or (--synthetic) the engine's small
+// procedural asset, played by the runtime's WaveInstance either way.
 #pragma once
 
 #include <cstdint>
@@ -20,15 +20,16 @@ struct SourceOptions {
   uint32_t lines = 256;
   uint64_t seed = 1;
   float world_scale = 1.0f;
+  float decimation_tolerance = 0.0f;  // runtime LOD knobs (LodSettings); 0 = off
+  float thinning_distance = 0.0f;
 };
 
 class WaveSource {
  public:
   static Result<std::unique_ptr<WaveSource>> open(const SourceOptions& options);
-  ~WaveSource();
 
-  Status advance(double seconds);
-  Status build(const View& view, FrameGeometry& out);
+  Status advance(double seconds) { return instance_->advance(seconds); }
+  Status build(const View& view, FrameGeometry& out) { return instance_->build(view, out); }
   // Rebuilds the instance with another line count (quality up/down); time restarts.
   Status set_lines(uint32_t lines);
   uint32_t lines() const { return options_.lines; }
@@ -38,14 +39,12 @@ class WaveSource {
   const std::string& description() const { return description_; }
 
  private:
-  WaveSource();
-  struct Playback;  // the runtime instance
+  WaveSource() = default;
   SourceOptions options_;
   std::shared_ptr<const Asset> asset_;
-  std::unique_ptr<Playback> playback_;
+  WaveInstancePtr instance_;
   std::vector<Vec2f> ground_;
   std::string description_;
-  double time_ = 0;  // synthetic playback clock [s]
 };
 
 }  // namespace breakwave::tools
