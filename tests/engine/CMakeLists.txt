@@ -1,7 +1,7 @@
 # Engine image tests: headless EGL (Mesa llvmpipe here), fixed frames compared with golden
 # PNGs in golden/. On a mismatch the new image and a diff land in this build folder.
 if(TARGET breakwave_engine)
-  breakwave_test(engine_image_test SOURCES image_test.cpp render_fixture.cpp
+  breakwave_test(engine_image_test SOURCES image_test.cpp runtime_image_test.cpp render_fixture.cpp
                  LIBS breakwave::engine LABELS image TIMEOUT 300)
   target_compile_definitions(engine_image_test PRIVATE
     BREAKWAVE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
@@ -32,4 +32,27 @@ if(TARGET breakwave-bench)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
   set_tests_properties(engine.bench.synthetic engine.bench.no_render engine.play.offscreen
     PROPERTIES LABELS integration TIMEOUT 120)
+
+  # The same through a .bwave file: the bench and the embedding example load it.
+  add_executable(engine_make_test_asset make_test_asset.cpp)
+  target_link_libraries(engine_make_test_asset PRIVATE breakwave::engine)
+  breakwave_warnings(engine_make_test_asset)
+  set(asset ${out}/synthetic_test.bwave)
+  add_test(NAME engine.asset.write COMMAND engine_make_test_asset ${asset})
+  set_tests_properties(engine.asset.write PROPERTIES FIXTURES_SETUP engine_asset LABELS integration)
+  add_test(NAME engine.bench.asset COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bench>;${asset};--frames;4;--warmup;1;--lines;32;--size;160x90;--json;${out}/bench_asset.json"
+    "-DFILES=${out}/bench_asset.json" "-DEXPECT=synthetic_test.bwave;gpu finish"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+  add_test(NAME engine.bench.missing_asset COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bench>;${out}/no_such.bwave" "-DEXPECT=no_such.bwave"
+    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+  set(example_tests engine.bench.asset)
+  if(TARGET breakwave-embedding-example)
+    add_test(NAME engine.example.offscreen COMMAND ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=offscreen
+      $<TARGET_FILE:breakwave-embedding-example> ${asset} 3)
+    list(APPEND example_tests engine.example.offscreen)
+  endif()
+  set_tests_properties(${example_tests} PROPERTIES FIXTURES_REQUIRED engine_asset LABELS integration TIMEOUT 120)
+  set_tests_properties(engine.bench.missing_asset PROPERTIES LABELS integration)
 endif()
