@@ -1,6 +1,9 @@
 // The second smoothing pass (paper sec. 3.3): each vertex moves towards the mean of the
 // vertices it is joined to on the adjacent lines by the tiling, so the small phase
-// differences between lines do not show as ridges along z. x and y move; z stays the line's.
+// differences between lines do not show as ridges along z. Only the part of that move
+// across its own outline is kept (the part along the outline would slide vertices along
+// it, which distorts the outline where vertices are sparse, e.g. after decimation, and
+// at its ends); z stays the line's.
 #include "wave_instance_impl.hpp"
 
 namespace breakwave {
@@ -58,18 +61,24 @@ void WaveInstance::Impl::stage_smoothing(uint32_t pass, uint32_t begin, uint32_t
   for (uint32_t b = begin; b < end; ++b) {
     gather_neighbours(b, sx, sy, w);
     const uint32_t base = vbase[b], n = vbase[b + 1] - base;
+    const float* x = sx + base;
+    const float* y = sy + base;
     for (uint32_t i = 0; i < n; ++i) {
       const BuildWorker::Impl::Neighbours& g = w.nb[i];
       const uint32_t count = g.prev_n + g.next_n;
-      const float x = sx[base + i], y = sy[base + i];
-      if (count == 0) {
-        dx[base + i] = x;
-        dy[base + i] = y;
+      const uint32_t i0 = i > 0 ? i - 1 : i, i1 = i + 1 < n ? i + 1 : i;
+      const float tx = x[i1] - x[i0], ty = y[i1] - y[i0], t2 = tx * tx + ty * ty;
+      if (count == 0 || !(t2 > 0)) {
+        dx[base + i] = x[i];
+        dy[base + i] = y[i];
         continue;
       }
       const float inv = 1.0f / float(count);
-      dx[base + i] = x + weight * ((g.prev_x + g.next_x) * inv - x);
-      dy[base + i] = y + weight * ((g.prev_y + g.next_y) * inv - y);
+      float mx = (g.prev_x + g.next_x) * inv - x[i], my = (g.prev_y + g.next_y) * inv - y[i];
+      const float along = (mx * tx + my * ty) / t2;  // remove the component along the outline
+      mx -= along * tx, my -= along * ty;
+      dx[base + i] = x[i] + weight * mx;
+      dy[base + i] = y[i] + weight * my;
     }
   }
 }

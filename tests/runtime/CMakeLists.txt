@@ -21,3 +21,8 @@ if(BREAKWAVE_BUILD_BENCHMARKS)
   target_link_libraries(bench_runtime PRIVATE breakwave::runtime breakwave_runtime_synthetic benchmark::benchmark)
   breakwave_warnings(bench_runtime)
 endif()
+
+# lod_error: surface error of each LOD knob against its time saving (a measurement, not a test).
+add_executable(lod_error lod_error.cpp)
+target_link_libraries(lod_error PRIVATE breakwave::runtime breakwave_runtime_synthetic)
+breakwave_warnings(lod_error)
