@@ -243,9 +243,9 @@ void Renderer::draw(const OrbitCamera& camera) {
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);  // ground and water are open sheets seen from both sides
-  glClear(GL_DEPTH_BUFFER_BIT);  // every colour pixel is written by ground or sky
+  glClear(GL_DEPTH_BUFFER_BIT);  // every colour pixel is written by ground, water or sky
 
-  // 1. Ground, then the sky where nothing was drawn (it sits at the far plane).
+  // 1. Ground.
   if (m.ground_index_count > 0) {
     glUseProgram(m.ground.id);
     glUniformMatrix4fv(m.ground.view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));
@@ -256,18 +256,10 @@ void Renderer::draw(const OrbitCamera& camera) {
     glBindVertexArray(m.ground_vao);
     glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(m.ground_index_count), GL_UNSIGNED_INT, nullptr);
   }
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_CUBE_MAP, m.sky_cube);
-  glUseProgram(m.sky.id);
-  const glm::mat3 world_from_view = glm::transpose(glm::mat3(view));  // inverse of a rotation
-  glUniformMatrix3fv(m.sky.world_from_view, 1, GL_FALSE, glm::value_ptr(world_from_view));
-  glUniform2f(m.sky.inv_proj_scale, 1.0f / proj[0][0], 1.0f / proj[1][1]);
-  glDepthMask(GL_FALSE);
-  glBindVertexArray(m.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
 
-  // 2. Keep what lies behind the water for refraction and thickness.
+  // 2. Keep what lies behind the water for refraction and thickness. The sky is not in it
+  // yet: behind water that has only sky beyond it the thickness is the far plane's, so
+  // nothing of that colour is transmitted (exp(-absorption * thickness) ~ 0).
   if (s.refraction && !s.wireframe) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, m.scene.framebuffer());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.behind.framebuffer());
@@ -323,7 +315,20 @@ void Renderer::draw(const OrbitCamera& camera) {
     }
   }
 
-  // 4. Spray: depth-tested against the scene but not writing depth, blended over.
+  // 4. The sky last, only where neither ground nor water was drawn (it sits at the far
+  // plane), so no sky pixel is shaded only to be covered by water.
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_CUBE_MAP, m.sky_cube);
+  glUseProgram(m.sky.id);
+  const glm::mat3 world_from_view = glm::transpose(glm::mat3(view));  // inverse of a rotation
+  glUniformMatrix3fv(m.sky.world_from_view, 1, GL_FALSE, glm::value_ptr(world_from_view));
+  glUniform2f(m.sky.inv_proj_scale, 1.0f / proj[0][0], 1.0f / proj[1][1]);
+  glDepthMask(GL_FALSE);
+  glBindVertexArray(m.empty_vao);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glDepthMask(GL_TRUE);
+
+  // 5. Spray: depth-tested against the scene but not writing depth, blended over.
   if (s.spray && m.sprite_count > 0) {
     glUseProgram(m.spray.id);
     glUniformMatrix4fv(m.spray.view_proj, 1, GL_FALSE, glm::value_ptr(view_proj));

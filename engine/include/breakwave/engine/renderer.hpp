@@ -2,12 +2,13 @@
 //
 // Per frame: upload() copies the geometry into GPU buffers that are reused (they grow
 // only when a frame is larger than any before); draw() renders, one draw call per kind:
-//   1. ground, then sky behind it, into an offscreen scene target (colour + depth);
+//   1. the ground into an offscreen scene target (colour + depth);
 //   2. that target is copied so the water can read it (screen-space refraction and the
 //      thickness of water for absorption);
 //   3. the water surface, with reflection from a procedural sky cube map made at
 //      create(), Schlick Fresnel, Beer-Lambert absorption, a sun glint and foam;
-//   4. spray as soft point sprites, alpha-blended, sized by distance.
+//   4. the sky background from the same cube map, only where nothing else was drawn;
+//   5. spray as soft point sprites, alpha-blended, sized by distance.
 // The result stays in the renderer's framebuffer: read_pixels() or present().
 // A GL 3.3+ core context must be current on the calling thread for every call.
 #pragma once
