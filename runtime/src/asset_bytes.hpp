@@ -100,8 +100,9 @@ class ByteReader {
     for (int shift = 0; shift < 64; shift += 7) {
       uint8_t b = 0;
       if (!u8(b, field)) return false;
-      if (shift == 63 && b > 1) return fail_at(start, StatusCode::corrupt_data,
-                                               std::string("varint '") + field + "' overflows 64 bits");
+      if (shift == 63 && b > 1)
+        return fail_at(start, StatusCode::corrupt_data,
+                       std::string("varint '") + field + "' overflows 64 bits");
       v |= static_cast<uint64_t>(b & 0x7f) << shift;
       if (!(b & 0x80)) return true;
     }

@@ -9,8 +9,9 @@
 //
 // A splash particle's prediction comes from the particle with the same id in the previous
 // frame of the chunk (B) and the one before (A): position and speed, which change smoothly
-// under gravity, continue linearly, 2B - A; n/n0, which is noisy, stays, B. Without a B it is the previous particle of the same
-// frame, and 0 for the first. Encoder and decoder derive the same references from the ids.
+// under gravity, continue linearly, 2B - A; n/n0, which is noisy, stays, B. Without a B it is the
+// previous particle of the same frame, and 0 for the first. Encoder and decoder derive the same
+// references from the ids.
 #include <algorithm>
 #include <cmath>
 
@@ -83,8 +84,8 @@ Result<std::vector<std::byte>> encode_chunk(std::span<const AssetFrame> frames,
     for (const AssetFrame& f : frames) {
       int64_t prev = 0;
       for (Vec2f p : f.outline) {
-        const int64_t u = axis == 0 ? to_units(p.x, q.origin_x, q.step)
-                                    : to_units(p.y, q.origin_y, q.step);
+        const int64_t u =
+            axis == 0 ? to_units(p.x, q.origin_x, q.step) : to_units(p.y, q.origin_y, q.step);
         w.varint(zigzag(u - prev));
         prev = u;
       }
@@ -159,8 +160,7 @@ Status decode_chunk(std::span<const std::byte> raw, const std::string& where, co
       int64_t u = 0;
       for (Vec2f& p : f.outline) {
         if (!residual(u, u, axis == 0 ? "outline.x" : "outline.y")) return r.status();
-        (axis == 0 ? p.x : p.y) =
-            from_units(u, axis == 0 ? q.origin_x : q.origin_y, q.step);
+        (axis == 0 ? p.x : p.y) = from_units(u, axis == 0 ? q.origin_x : q.origin_y, q.step);
       }
     }
   std::vector<uint32_t>& ids = scratch.ids;

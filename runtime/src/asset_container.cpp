@@ -76,9 +76,8 @@ Result<Container> parse_container(std::span<const std::byte> file, const std::st
   if (file.empty()) return corrupt(name, "empty file (0 bytes), not a .bwave asset");
   if (!has_magic_prefix(file)) return corrupt(name, "not a .bwave asset (bad magic at byte 0)");
   if (file.size() < kHeaderSize)
-    return corrupt(name, "truncated: " + std::to_string(file.size()) +
-                             " bytes, shorter than the " + std::to_string(kHeaderSize) +
-                             "-byte header");
+    return corrupt(name, "truncated: " + std::to_string(file.size()) + " bytes, shorter than the " +
+                             std::to_string(kHeaderSize) + "-byte header");
 
   ByteReader r(file.subspan(0, kHeaderSize), 0, name + ": header");
   Container c;
@@ -90,10 +89,10 @@ Result<Container> parse_container(std::span<const std::byte> file, const std::st
   r.u16(c.minor, "version_minor");
   // The major version is checked before anything else: a later major may change the rest.
   if (c.major != kVersionMajor)
-    return Status(StatusCode::unsupported,
-                  name + ": format version " + std::to_string(c.major) + "." +
-                      std::to_string(c.minor) + " is not supported (this reader reads " +
-                      std::to_string(kVersionMajor) + ".x)");
+    return Status(StatusCode::unsupported, name + ": format version " + std::to_string(c.major) +
+                                               "." + std::to_string(c.minor) +
+                                               " is not supported (this reader reads " +
+                                               std::to_string(kVersionMajor) + ".x)");
   r.u32(endian, "endian_marker");
   if (endian != kEndianMarker)
     return corrupt(name, "header at byte 12: byte-order marker is wrong (expected 04 03 02 01)");
@@ -116,10 +115,9 @@ Result<Container> parse_container(std::span<const std::byte> file, const std::st
                              " sections, more than the limit of " + std::to_string(kMaxSections));
   const uint64_t table_end = c.header_size + uint64_t(section_count) * kSectionEntrySize;
   if (table_end > file.size())
-    return corrupt(name, "section table (" + std::to_string(section_count) +
-                             " entries from byte " + std::to_string(c.header_size) +
-                             ") runs past the end of the " + std::to_string(file.size()) +
-                             "-byte file");
+    return corrupt(name, "section table (" + std::to_string(section_count) + " entries from byte " +
+                             std::to_string(c.header_size) + ") runs past the end of the " +
+                             std::to_string(file.size()) + "-byte file");
   uint32_t crc = crc32(file.subspan(0, kHeaderChecksumAt));
   crc = crc32(file.subspan(kHeaderSize, static_cast<size_t>(table_end - kHeaderSize)), crc);
   if (crc != header_crc)

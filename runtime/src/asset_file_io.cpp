@@ -47,8 +47,7 @@ Status read_whole_file(const std::string& path, std::vector<std::byte>& out) {
   } closer{fd};
   struct stat st {};
   if (::fstat(fd, &st) != 0) return io_error(path, "cannot stat", errno);
-  if (!S_ISREG(st.st_mode))
-    return Status(StatusCode::io_error, path + ": not a regular file");
+  if (!S_ISREG(st.st_mode)) return Status(StatusCode::io_error, path + ": not a regular file");
   if (uint64_t(st.st_size) > kMaxFileBytes)
     return Status(StatusCode::io_error, path + ": " + std::to_string(st.st_size) +
                                             " bytes, larger than an asset may be (" +

@@ -42,12 +42,12 @@ inline constexpr uint32_t kKindFrameData = fourcc("FDAT");
 inline constexpr uint32_t kFramesPerChunk = 32;
 inline constexpr uint32_t kMaxFramesPerChunk = 1024;
 inline constexpr uint64_t kMaxFrames = uint64_t(1) << 20;
-inline constexpr uint64_t kMaxChunkRawBytes = uint64_t(16) << 20;  // one decompressed chunk
+inline constexpr uint64_t kMaxChunkRawBytes = uint64_t(16) << 20;   // one decompressed chunk
 inline constexpr uint64_t kMaxTotalRawBytes = uint64_t(256) << 20;  // all chunks together
 inline constexpr int kZstdLevel = 19;  // fixed, so the same input gives the same bytes
 // Quantized coordinates are integers in [0, kMaxUnits] steps of `step` from `origin`.
 inline constexpr int64_t kMaxUnits = int64_t(1) << 30;
-inline constexpr double kStepsPerSpacing = 128;  // step = l0 / 128: error <= l0 / 256
+inline constexpr double kStepsPerSpacing = 128;     // step = l0 / 128: error <= l0 / 256
 inline constexpr double kDensityStep = 1.0 / 1024;  // n/n0 error <= 4.9e-4
 inline constexpr double kSpeedStep = 1.0 / 1024;    // [m/s]; speed error <= 0.49 mm/s
 // The smallest encodings: a vertex is two 1-byte varints, a splash particle five (id and
@@ -107,8 +107,7 @@ int64_t to_units(float v, double origin, double step);  // nearest, clamped to +
 float from_units(int64_t u, double origin, double step);
 
 // One chunk of frames <-> its bytes before zstd (asset_chunk_codec.cpp).
-Result<std::vector<std::byte>> encode_chunk(std::span<const AssetFrame> frames,
-                                            const Quantizer& q);
+Result<std::vector<std::byte>> encode_chunk(std::span<const AssetFrame> frames, const Quantizer& q);
 struct ChunkScratch {  // reused from chunk to chunk while decoding
   std::vector<size_t> frame_start;
   std::vector<uint32_t> ids;

@@ -49,7 +49,7 @@ Quantizer choose_quantizer(const AssetData& data) {
   const double l0 = data.meta.particle_spacing;
   q.step = l0 > 0 ? l0 / kStepsPerSpacing : extent / double(1 << 24);
   q.step = std::max(q.step, extent / double(kMaxUnits));  // every unit count fits
-  if (!(q.step > 0)) q.step = 1;                           // all points coincide
+  if (!(q.step > 0)) q.step = 1;                          // all points coincide
   return q;
 }
 
@@ -60,9 +60,9 @@ Result<FrameSections> encode_frames(const AssetData& data) {
     return Status(StatusCode::invalid_argument,
                   "frame coordinates or particle spacing are too large to quantize");
   if (data.frames.size() > kMaxFrames)
-    return Status(StatusCode::invalid_argument,
-                  std::to_string(data.frames.size()) + " frames, more than the format's limit of " +
-                      std::to_string(kMaxFrames));
+    return Status(StatusCode::invalid_argument, std::to_string(data.frames.size()) +
+                                                    " frames, more than the format's limit of " +
+                                                    std::to_string(kMaxFrames));
   std::unique_ptr<ZSTD_CCtx, ZstdCCtxFree> cctx(ZSTD_createCCtx());
   if (!cctx) return Status(StatusCode::out_of_memory, "cannot create a zstd compressor");
   ZSTD_CCtx_setParameter(cctx.get(), ZSTD_c_compressionLevel, kZstdLevel);
@@ -89,17 +89,17 @@ Result<FrameSections> encode_frames(const AssetData& data) {
     if (!encoded) return encoded.status();
     const std::vector<std::byte>& raw = encoded.value();
     if (raw.size() > kMaxChunkRawBytes)
-      return Status(StatusCode::invalid_argument,
-                    "frames " + std::to_string(first) + ".." + std::to_string(first + count) +
-                        " encode to " + std::to_string(raw.size()) +
-                        " bytes, more than a chunk may hold (" +
-                        std::to_string(kMaxChunkRawBytes) + ")");
+      return Status(StatusCode::invalid_argument, "frames " + std::to_string(first) + ".." +
+                                                      std::to_string(first + count) +
+                                                      " encode to " + std::to_string(raw.size()) +
+                                                      " bytes, more than a chunk may hold (" +
+                                                      std::to_string(kMaxChunkRawBytes) + ")");
     compressed.resize(ZSTD_compressBound(raw.size()));
-    const size_t z = ZSTD_compress2(cctx.get(), compressed.data(), compressed.size(), raw.data(),
-                                    raw.size());
+    const size_t z =
+        ZSTD_compress2(cctx.get(), compressed.data(), compressed.size(), raw.data(), raw.size());
     if (ZSTD_isError(z))
-      return Status(StatusCode::internal, std::string("zstd compression failed: ") +
-                                              ZSTD_getErrorName(z));
+      return Status(StatusCode::internal,
+                    std::string("zstd compression failed: ") + ZSTD_getErrorName(z));
     idx.u32(static_cast<uint32_t>(count));
     idx.u64(out.data.size());
     idx.u64(z);
@@ -121,8 +121,7 @@ struct FrameIndex {
   std::vector<ChunkEntry> chunks;
 };
 
-Result<FrameIndex> parse_index(const Section& index, const Section& data,
-                               const std::string& name) {
+Result<FrameIndex> parse_index(const Section& index, const Section& data, const std::string& name) {
   const std::string where = name + ": section 'FIDX'";
   ByteReader r(index.bytes, index.offset, where);
   FrameIndex fi;
@@ -145,8 +144,8 @@ Result<FrameIndex> parse_index(const Section& index, const Section& data,
     return bad(0, "frame count " + std::to_string(info.frame_count) + " is outside [1, " +
                       std::to_string(kMaxFrames) + "]");
   if (info.frames_per_chunk == 0 || info.frames_per_chunk > kMaxFramesPerChunk)
-    return bad(8, "frames per chunk " + std::to_string(info.frames_per_chunk) +
-                      " is outside [1, " + std::to_string(kMaxFramesPerChunk) + "]");
+    return bad(8, "frames per chunk " + std::to_string(info.frames_per_chunk) + " is outside [1, " +
+                      std::to_string(kMaxFramesPerChunk) + "]");
   const uint64_t want_chunks =
       (info.frame_count + info.frames_per_chunk - 1) / info.frames_per_chunk;
   if (info.chunk_count != want_chunks)
@@ -190,8 +189,8 @@ Result<FrameIndex> parse_index(const Section& index, const Section& data,
                               std::to_string(e.offset) + " do not fit the " +
                               std::to_string(data.bytes.size()) + "-byte FDAT section");
     if (e.raw < 2 * uint64_t(e.frames) || e.raw > kMaxChunkRawBytes)
-      return bad(at + 20, chunk + "decompressed size " + std::to_string(e.raw) +
-                              " is outside [" + std::to_string(2 * uint64_t(e.frames)) + ", " +
+      return bad(at + 20, chunk + "decompressed size " + std::to_string(e.raw) + " is outside [" +
+                              std::to_string(2 * uint64_t(e.frames)) + ", " +
                               std::to_string(kMaxChunkRawBytes) + "]");
     info.raw_bytes += e.raw;
     if (info.raw_bytes > kMaxTotalRawBytes)
@@ -231,12 +230,12 @@ Status decode_frames(const Section& index, const Section& data, const std::strin
   size_t first = 0;
   for (size_t c = 0; c < fi.chunks.size(); ++c) {
     const ChunkEntry& e = fi.chunks[c];
-    const std::string where = name + ": section 'FDAT' chunk " + std::to_string(c) +
-                              " (frames " + std::to_string(first) + ".." +
-                              std::to_string(first + e.frames) + ")";
+    const std::string where = name + ": section 'FDAT' chunk " + std::to_string(c) + " (frames " +
+                              std::to_string(first) + ".." + std::to_string(first + e.frames) + ")";
     const uint64_t at = data.offset + e.offset;
     const auto bad = [&](const std::string& what) {
-      return Status(StatusCode::corrupt_data, where + " at byte " + std::to_string(at) + ": " + what);
+      return Status(StatusCode::corrupt_data,
+                    where + " at byte " + std::to_string(at) + ": " + what);
     };
     const std::span<const std::byte> z =
         data.bytes.subspan(static_cast<size_t>(e.offset), static_cast<size_t>(e.stored));

@@ -65,8 +65,8 @@ Status decode_metadata(const Section& s, uint16_t minor, const std::string& name
   // A later minor version may append fields; version 1.0 itself has none after these.
   if (r.remaining() != 0 && minor <= kVersionMinor)
     return Status(StatusCode::corrupt_data,
-                  section_where(name, "META") + " at byte " + std::to_string(r.absolute()) +
-                      ": " + std::to_string(r.remaining()) + " unexpected trailing bytes");
+                  section_where(name, "META") + " at byte " + std::to_string(r.absolute()) + ": " +
+                      std::to_string(r.remaining()) + " unexpected trailing bytes");
   return {};
 }
 

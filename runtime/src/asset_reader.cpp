@@ -53,9 +53,10 @@ Result<KnownSections> find_sections(const Container& c, const std::string& name)
                                                   " appears twice");
     *slot = &s;
   }
-  const std::pair<const Section*, uint32_t> need[] = {
-      {k.meta, kKindMetadata}, {k.ground, kKindGround}, {k.index, kKindFrameIndex},
-      {k.data, kKindFrameData}};
+  const std::pair<const Section*, uint32_t> need[] = {{k.meta, kKindMetadata},
+                                                      {k.ground, kKindGround},
+                                                      {k.index, kKindFrameIndex},
+                                                      {k.data, kKindFrameData}};
   for (auto [s, kind] : need)
     if (!s)
       return Status(StatusCode::corrupt_data,

@@ -16,8 +16,8 @@ Status check_encodable(const AssetData& data) {
   const uint64_t kU32 = UINT32_MAX;
   if (data.ground_profile.size() > kU32)
     return Status(StatusCode::invalid_argument, "ground profile has too many points");
-  for (const std::string* s : {&data.meta.scene_name, &data.meta.units, &data.meta.bake_settings,
-                               &data.meta.tool_version})
+  for (const std::string* s :
+       {&data.meta.scene_name, &data.meta.units, &data.meta.bake_settings, &data.meta.tool_version})
     if (s->size() > kU32)
       return Status(StatusCode::invalid_argument, "a metadata string is longer than 4 GiB");
   return {};

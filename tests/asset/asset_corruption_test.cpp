@@ -2,6 +2,7 @@
 // under AddressSanitizer + UBSan in CI, which turns any out-of-bounds read into a failure).
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include "asset_format.hpp"
@@ -92,6 +93,32 @@ TEST(AssetCorruption, EverySingleBitFlipIsAnError) {
     }
 }
 
+TEST(AssetCorruption, EveryBitFlipBehindRepairedChecksumsIsHandled) {
+  // With the CRCs recomputed, flips reach the section decoders: each must give a clean
+  // corrupt_data, or load (a flip inside a string or a float may be harmless) - and never
+  // read out of bounds (ASan) or hit undefined behaviour (UBSan). Deep inside a zstd
+  // frame nearly every flip ends at zstd's own checksum, so FDAT is flipped only over its
+  // first 256 bytes (the first chunk's frame header and first blocks); the fuzzer goes
+  // further.
+  const std::vector<af::SectionBlob> blobs = sections_of(small_bytes());
+  size_t loaded = 0, refused = 0;
+  for (size_t b = 0; b < blobs.size(); ++b)
+    for (size_t i = 0;
+         i < blobs[b].bytes.size() && (blobs[b].kind != af::kKindFrameData || i < 256); ++i)
+      for (int bit = 0; bit < 8; ++bit) {
+        std::vector<af::SectionBlob> copy = blobs;
+        copy[b].bytes[i] ^= std::byte(uint8_t(1u << bit));
+        const Status s = load(af::encode_container(copy));
+        ASSERT_TRUE(s.ok() || s.code() == StatusCode::corrupt_data)
+            << af::kind_name(blobs[b].kind) << " byte " << i << " bit " << bit << ": "
+            << s.message();
+        ++(s.ok() ? loaded : refused);
+      }
+  // The zstd content checksums and the strict layout refuse most flips in the frame data.
+  EXPECT_GT(refused, loaded);
+  std::printf("repaired-checksum flips: %zu loaded, %zu refused\n", loaded, refused);
+}
+
 TEST(AssetCorruption, EmptyFile) {
   const Status s = load({});
   EXPECT_EQ(s.code(), StatusCode::corrupt_data);
@@ -129,7 +156,8 @@ TEST(AssetCorruption, NewerMinorVersionStillLoads) {
 
 TEST(AssetCorruption, UnknownOptionalSectionIsSkipped) {
   std::vector<af::SectionBlob> blobs = sections_of(small_bytes());
-  blobs.insert(blobs.begin() + 2, {af::fourcc("XTRA"), 0, std::vector<std::byte>(37, std::byte(7))});
+  blobs.insert(blobs.begin() + 2,
+               {af::fourcc("XTRA"), 0, std::vector<std::byte>(37, std::byte(7))});
   const std::vector<std::byte> file = af::encode_container(blobs);
   Result<std::shared_ptr<const Asset>> a = Asset::load_memory(file, "test.bwave");
   ASSERT_TRUE(a.ok()) << a.status().message();

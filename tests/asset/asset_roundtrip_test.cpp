@@ -93,7 +93,8 @@ TEST(AssetRoundTrip, ZeroParticleSpacingAndCoincidentPoints) {
 
 TEST(AssetRoundTrip, UnsortedAndLargeSplashIdsStillRoundTrip) {
   AssetData d = test::make_small_asset();
-  d.frames[5].splash = {{4000000000u, 1.0f, 0.4f, 0.5f, 2.0f}, {7u, 1.1f, 0.41f, 0.6f, 2.5f},
+  d.frames[5].splash = {{4000000000u, 1.0f, 0.4f, 0.5f, 2.0f},
+                        {7u, 1.1f, 0.41f, 0.6f, 2.5f},
                         {7u, 1.2f, 0.42f, 0.7f, 3.0f}};
   expect_round_trip(d);
 }

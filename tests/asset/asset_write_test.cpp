@@ -4,9 +4,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <cstring>
 #include <iterator>
 
 #include "asset_file_io.hpp"
@@ -69,7 +69,8 @@ TEST_F(AssetWrite, SimulatedFailuresKeepTheOldFile) {
   Result<std::vector<std::byte>> other = encode_asset(test::make_synthetic_asset({.frames = 3}));
   ASSERT_TRUE(other.ok());
   using asset_format::WriteFault;
-  for (WriteFault f : {WriteFault::after_create, WriteFault::mid_write, WriteFault::before_rename}) {
+  for (WriteFault f :
+       {WriteFault::after_create, WriteFault::mid_write, WriteFault::before_rename}) {
     const Status s = asset_format::write_file_atomic(p, other.value(), f);
     EXPECT_EQ(s.code(), StatusCode::io_error);
     EXPECT_EQ(slurp(p), old) << s.message();
