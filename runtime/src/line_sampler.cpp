@@ -1,13 +1,16 @@
 // The per-line playback position, eqs. (8)-(11) of the seed paper, with exact rate keeping.
 #include "breakwave/line_sampler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 namespace breakwave {
 
 uint32_t noise_rows_for(uint32_t lines, uint32_t dk) {
-  uint32_t k = std::max<uint32_t>(lines, 16);
+  // At most ~4096 rows (16 MB of table at T = 1024): lines further apart than that reuse rows,
+  // which is invisible at 4096 x line_spacing apart.
+  uint32_t k = std::clamp<uint32_t>(lines, 16, kMaxNoiseRows);
   if (dk == 0) return k;
   while (std::gcd(k, dk) != 1) ++k;
   return k;

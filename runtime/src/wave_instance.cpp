@@ -110,6 +110,9 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
       m.max_vertices = std::max(m.max_vertices, m.points.size() - m.frame_offset[f]);
     }
     m.frame_offset[F] = uint32_t(m.points.size());
+    // Indices are 32-bit: every vertex and index of a frame must be addressable.
+    if (double(settings.lines) * double(m.max_vertices) * 6.0 > double(UINT32_MAX))
+      return Status(StatusCode::invalid_argument, "create: lines x outline vertices is too large for 32-bit indices");
 
     const size_t n = settings.lines, V = n * m.max_vertices;
     m.candidates.resize(n);

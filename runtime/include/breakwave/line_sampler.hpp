@@ -29,7 +29,9 @@ struct LineSamplerSettings {
   uint64_t seed = 1;
 };
 
-// The smallest K >= max(lines, 16) with gcd(K, dk) == 1 (any K when dk == 0).
+constexpr uint32_t kMaxNoiseRows = 4096;
+
+// The smallest K >= clamp(lines, 16, kMaxNoiseRows) with gcd(K, dk) == 1 (any K when dk == 0).
 uint32_t noise_rows_for(uint32_t lines, uint32_t dk);
 
 class LineSampler {
