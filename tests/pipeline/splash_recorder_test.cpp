@@ -73,6 +73,7 @@ class DriftingBlock : public ParticleSource {
     for (float& x : frame_.x) x += 0.001f;
   }
   double time() const override { return static_cast<double>(steps_) * dt_; }
+  ParticleFrame& frame() { return frame_; }
   void capture(ParticleFrame& out) const override {
     out = frame_;
     out.time = time();
@@ -118,6 +119,30 @@ TEST(Recorder, StoresFramesAtTheInterval) {
   EXPECT_TRUE(r.particles.empty());  // raw frames only on request
   // The block drifts right: so does its outline.
   EXPECT_GT(r.frames.back().outline.front().x, r.frames.front().outline.front().x + 0.5f);
+}
+
+// Same source, same settings: the same recording, bit for bit (the asset must be reproducible).
+TEST(Recorder, IsDeterministic) {
+  const auto run = [] {
+    RecorderSettings settings;
+    settings.frame_interval = 0.02;
+    Recorder rec(settings);
+    DriftingBlock sim(0.003);
+    testing::jitter_fluid(sim.frame(), 0.1, 11);
+    for (int k = 0; k < 100; ++k) {
+      sim.step();
+      EXPECT_TRUE(rec.observe(sim).ok());
+    }
+    return rec.take();
+  };
+  const Recording a = run(), b = run();
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  ASSERT_GT(a.frames.size(), 10u);
+  for (size_t k = 0; k < a.frames.size(); ++k) {
+    EXPECT_EQ(a.frames[k].time, b.frames[k].time);
+    EXPECT_EQ(a.frames[k].outline, b.frames[k].outline);
+    EXPECT_EQ(a.frames[k].splash, b.frames[k].splash);
+  }
 }
 
 TEST(Recorder, KeepsRawFramesAndStopsWhenFull) {
