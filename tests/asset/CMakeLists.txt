@@ -9,6 +9,7 @@ breakwave_warnings(breakwave_synthetic_asset)
 
 breakwave_test(asset_tests
   SOURCES asset_roundtrip_test.cpp asset_corruption_test.cpp asset_write_test.cpp
+          asset_golden_test.cpp
   LIBS breakwave_synthetic_asset breakwave::runtime
   LABELS unit TIMEOUT 300)
 
