@@ -150,43 +150,61 @@ Status WaveInstance::advance(double seconds) {
   return {};
 }
 
+namespace {
+
+// Adds the time of stage s to the phase of FrameStats it belongs to.
+void add_stage_time(const StageLayout& L, uint32_t s, double ms, FrameStats& st) {
+  if (s <= L.tiling()) st.tiling_ms += ms;  // culling and positions count as tiling
+  else if (s < L.normals()) st.smoothing_ms += ms;
+  else if (s == L.normals()) st.normals_ms += ms;
+  else st.spray_ms += ms;
+}
+
+void copy_times(const FrameStats& times, FrameStats& st) {
+  st.tiling_ms = times.tiling_ms;
+  st.smoothing_ms = times.smoothing_ms;
+  st.normals_ms = times.normals_ms;
+  st.spray_ms = times.spray_ms;
+}
+
+}  // namespace
+
 Status WaveInstance::build(const View& view, FrameGeometry& out) {
   Impl& m = *impl_;
   auto t0 = Clock::now();
   Result<BuildPlan> plan = begin_build(view, out);
   if (!plan) return plan.status();
   const BuildPlan& p = plan.value();
-  const StageLayout& L = m.stages;
-  double tiling = 0, smoothing = 0, normals = 0, spray = 0;
+  FrameStats times{};
   for (uint32_t s = 0; s < p.stage_count; ++s) {
     run_stage(s, 0, p.items[s], m.serial, out);
-    const double dt = ms_since(t0);
-    t0 = Clock::now();
-    if (s <= L.tiling()) tiling += dt;  // culling and positions count as tiling
-    else if (s < L.normals()) smoothing += dt;
-    else if (s == L.normals()) normals += dt;
-    else spray += dt;
+    const auto t1 = Clock::now();
+    add_stage_time(m.stages, s, std::chrono::duration<double, std::milli>(t1 - t0).count(), times);
+    t0 = t1;
   }
   Status st = end_build(out);
-  out.stats.tiling_ms = tiling;
-  out.stats.smoothing_ms = smoothing;
-  out.stats.normals_ms = normals;
-  out.stats.spray_ms = spray;
+  copy_times(times, out.stats);
   return st;
 }
 
 Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32_t threads) {
   threads = std::clamp<uint32_t>(threads, 1, 64);
   if (threads == 1) return build(view, out);
+  Impl& m = *impl_;
+  auto t_stage = Clock::now();
   Result<BuildPlan> plan = begin_build(view, out);
   if (!plan) return plan.status();
   const BuildPlan p = plan.value();
+  FrameStats times{};
   try {
     std::vector<BuildWorker> workers;
     for (uint32_t i = 0; i < threads; ++i) workers.push_back(make_worker());
     std::atomic<uint32_t> next{0};
     uint32_t stage = 0;
-    std::barrier sync(threads, [&]() noexcept {
+    std::barrier sync(threads, [&]() noexcept {  // once per stage, when every thread has arrived
+      const auto now = Clock::now();
+      add_stage_time(m.stages, stage, std::chrono::duration<double, std::milli>(now - t_stage).count(), times);
+      t_stage = now;
       ++stage;
       next.store(0);
     });
@@ -212,7 +230,9 @@ Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32
     end_build(out);
     return Status(StatusCode::out_of_memory, "build_parallel: out of memory");
   }
-  return end_build(out);
+  Status st = end_build(out);
+  copy_times(times, out.stats);  // wall time of each phase across all threads
+  return st;
 }
 
 BuildWorker WaveInstance::make_worker() const {
