@@ -195,7 +195,7 @@ void Solver::mark_free_surface() {
 }
 
 // Source of the PPE (A = -laplacian): standard (gamma rho/dt^2)(n* - n0)/n0, or the mixed
-// source of Tanaka & Masunaga 2010, -(rho/dt) div u* + gamma (rho/dt^2)(n* - n0)/n0,
+// source of Tanaka & Masunaga 2010, -(rho/dt) div u* + gamma (rho/(dt dt_max))(n* - n0)/n0,
 // with the divergence model (d/n0) sum (u_j - u_i).(r_j - r_i)/r^2 w.
 Status Solver::solve_pressure(double dt) {
   Particles& p = particles_;
@@ -205,13 +205,17 @@ Status Solver::solve_pressure(double dt) {
   const double gamma = settings_.relaxation;
   const bool mixed = settings_.source == SourceTerm::mixed;
   const double density_gamma = mixed ? gamma : (gamma > 0.0 ? gamma : 1.0);
+  // In the mixed source the number-density term only steers the density back to n0; it
+  // relaxes over dt_max rather than dt, so a tiny time step does not make it stiff (with
+  // gamma rho / dt^2 a step of 1e-5 s turns density noise into 10^4 times the pressure).
+  const double density_time = mixed ? std::max(dt, settings_.dt_max) : dt;
   std::vector<double>& b = ax_;  // scratch reuse: the explicit accelerations are spent
 #pragma omp parallel for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     b[i] = 0.0;
     if (surface_[i] != 0) continue;
-    double src = density_gamma * rho / (dt * dt) * (p.n[i] - n0) / n0;
+    double src = density_gamma * rho / (dt * density_time) * (p.n[i] - n0) / n0;
     if (mixed) {
       double div = 0.0;
       for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {

@@ -13,6 +13,8 @@
 namespace breakwave::bake {
 namespace {
 
+constexpr std::string_view kOverrideSource = "--set";
+
 struct SceneError {
   std::string message;
 };
@@ -24,9 +26,10 @@ class TableReader {
       : table_(table), prefix_(std::move(prefix)), file_(file) {}
 
   std::string where(const toml::node* node) const {
-    if (node != nullptr && node->source().begin.line > 0)
-      return file_ + ":" + std::to_string(node->source().begin.line);
-    return file_ + " (set on the command line)";
+    if (node == nullptr || node->source().begin.line == 0 ||
+        (node->source().path && *node->source().path == kOverrideSource))
+      return file_ + " (set on the command line)";
+    return file_ + ":" + std::to_string(node->source().begin.line);
   }
   [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& what) const {
     throw SceneError{where(node) + ": " + prefix_ + key + " " + what};
@@ -115,7 +118,7 @@ void apply_override(toml::table& root, const std::string& assignment) {
     if (dot == std::string::npos) {
       bool inserted = false;
       try {
-        toml::table parsed = toml::parse("v = " + value, std::string_view("--set"));
+        toml::table parsed = toml::parse("v = " + value, kOverrideSource);
         if (toml::node* v = parsed.get("v")) {
           table->insert_or_assign(part, std::move(*v));
           inserted = true;

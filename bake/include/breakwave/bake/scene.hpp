@@ -34,7 +34,7 @@ struct Slope {
 // The tank interior is [0, width] x [0, height]; walls and floor lie outside it.
 struct Tank {
   double width = 1.0, height = 1.0;
-  int wall_layers = 2, dummy_layers = 2;
+  int wall_layers = 2, dummy_layers = 3;  // 3 dummy layers complete a 3.1 l0 Laplacian stencil
 };
 
 // A piston paddle replacing the tank's left wall, its face at x at rest.

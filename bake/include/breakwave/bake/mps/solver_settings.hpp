@@ -27,7 +27,7 @@ struct SolverSettings {
   double surface_beta = 0.97;  // free surface where n* < beta n0
   double surface_neighbours = 0.0;  // also free surface where the neighbour count < this x lattice count
   SourceTerm source = SourceTerm::mixed;
-  double relaxation = 0.01;    // gamma of the number-density part of the source
+  double relaxation = 0.01;    // gamma of the number-density part (mixed: over dt_max; standard: 0.2 typical)
   double tolerance = 1.0e-6;   // relative residual of the Poisson solve
   int max_iterations = 2000;
   Preconditioner preconditioner = Preconditioner::incomplete_cholesky;

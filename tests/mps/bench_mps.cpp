@@ -1,0 +1,126 @@
+// Speed of the MPS solver on the dam break (Koshizuka & Oka geometry), per step, from
+// l0 = 0.02 to 0.005 m. Each benchmark builds the scene, runs 100 untimed steps so the
+// column is moving, then times single steps. Counters: particles, ms per step per 1000
+// particles, Poisson iterations per step.
+//   bench_mps [--benchmark_filter=...]            step timings
+//   bench_mps --tolerance-sweep                   front and pressure error against the
+//                                                 Poisson tolerance (dam break to T = 2.5)
+#include <benchmark/benchmark.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "breakwave/bake/scene.hpp"
+
+using namespace breakwave::bake;
+
+namespace {
+
+std::unique_ptr<mps::Solver> dambreak(double l0, std::vector<std::string> overrides = {}) {
+  overrides.push_back("physics.l0=" + std::to_string(l0));
+  auto scene = load_scene(std::string(BREAKWAVE_SOURCE_DIR) + "/data/scenes/dambreak.toml", overrides);
+  if (!scene.ok()) return nullptr;
+  auto solver = make_solver(scene.value());
+  return solver.ok() ? std::move(solver.value()) : nullptr;
+}
+
+void BM_DamBreakStep(benchmark::State& state) {
+  const double l0 = 1e-4 * double(state.range(0));
+#ifdef _OPENMP
+  omp_set_num_threads(int(state.range(1)));
+#endif
+  auto s = dambreak(l0);
+  if (!s) {
+    state.SkipWithError("scene");
+    return;
+  }
+  for (int k = 0; k < 100; ++k) (void)s->step();
+  double iterations = 0.0;
+  std::int64_t steps = 0;
+  for (auto _ : state) {
+    if (!s->step().ok()) {
+      state.SkipWithError("step failed");
+      break;
+    }
+    iterations += s->last_step().poisson_iterations;
+    ++steps;
+  }
+  state.counters["particles"] = double(s->particles().size());
+  state.counters["poisson_it"] = steps > 0 ? iterations / double(steps) : 0.0;
+  state.counters["ms_per_1000"] =
+      benchmark::Counter(1e3 * 1000.0 / double(s->particles().size()), benchmark::Counter::kIsIterationInvariantRate |
+                                                                              benchmark::Counter::kInvert);
+}
+// Arguments: l0 in 1e-4 m, threads.
+BENCHMARK(BM_DamBreakStep)->Args({200, 1})->Args({140, 1})->Args({100, 1})->Args({100, 2})->Args({70, 1})->Args({50, 1})
+    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// Front position and pressure against a tight-tolerance run, for several tolerances.
+int tolerance_sweep() {
+  const double a = 0.25, g = 9.81, t_end = 2.5 / std::sqrt(2.0 * g / a);
+  auto run = [&](double tol, std::vector<double>& front, std::vector<double>& p_sum, double& seconds, double& it) {
+    auto s = dambreak(0.01, {"solver.tolerance=" + std::to_string(tol)});
+    const auto t0 = std::chrono::steady_clock::now();
+    it = 0.0;
+    const int samples = 25;
+    int next = 1;
+    while (s->time() < t_end) {
+      if (!s->step().ok()) return false;
+      it += s->last_step().poisson_iterations;
+      if (s->time() >= t_end * next / samples) {
+        const auto& p = s->particles();
+        double fx = 0.0, ps = 0.0;
+        for (std::size_t i = 0; i < p.size(); ++i)
+          if (p.type[i] == mps::ParticleType::fluid) {
+            if (p.y[i] < 0.02) fx = std::max(fx, p.x[i]);
+            ps += p.p[i];
+          }
+        front.push_back(fx / a);
+        p_sum.push_back(ps / double(s->fluid_count()));
+        ++next;
+      }
+    }
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    it /= double(s->step_count());
+    return true;
+  };
+  std::vector<double> f_ref, p_ref;
+  double sec = 0.0, it = 0.0;
+  if (!run(1e-10, f_ref, p_ref, sec, it)) return 1;
+  std::printf("tolerance  front |dZ| mean  mean-pressure rel. error  Poisson it/step  run s\n");
+  std::printf("%9.0e  %14s  %24s  %15.1f  %5.1f (reference)\n", 1e-10, "-", "-", it, sec);
+  for (double tol : {1e-8, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2}) {
+    std::vector<double> f, p;
+    if (!run(tol, f, p, sec, it)) {
+      std::printf("%9.0e  failed\n", tol);
+      continue;
+    }
+    double df = 0.0, dp = 0.0;
+    const std::size_t n = std::min(f.size(), f_ref.size());
+    for (std::size_t k = 0; k < n; ++k) {
+      df += std::abs(f[k] - f_ref[k]);
+      dp += std::abs(p[k] - p_ref[k]) / std::max(p_ref[k], 1.0);
+    }
+    std::printf("%9.0e  %14.4f  %24.4f  %15.1f  %5.1f\n", tol, df / double(n), dp / double(n), it, sec);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i)
+    if (std::strcmp(argv[i], "--tolerance-sweep") == 0) return tolerance_sweep();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

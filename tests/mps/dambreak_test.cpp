@@ -1,0 +1,72 @@
+// Validation 1: dam break in the Koshizuka & Oka 1996 geometry (a = 0.25 m, l0 = 0.01 m).
+// Surge front Z = x/a against T = t sqrt(2g/a) until the front reaches the far wall,
+// compared with the K&O MPS curve, the K&O experiment and Martin & Moyce 1952.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "simulation_helpers.hpp"
+
+using namespace breakwave::bake;
+
+namespace {
+
+std::map<std::string, std::vector<std::pair<double, double>>> read_reference() {
+  // tests/data holds the reference (BREAKWAVE_TEST_DATA_DIR points at the area folder).
+  std::ifstream in(std::string(BREAKWAVE_SOURCE_DIR) + "/tests/data/dambreak_front.csv");
+  EXPECT_TRUE(in.good());
+  std::map<std::string, std::vector<std::pair<double, double>>> sets;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("set,", 0) == 0) continue;
+    std::istringstream row(line);
+    std::string name, t, z;
+    std::getline(row, name, ',');
+    std::getline(row, t, ',');
+    std::getline(row, z, ',');
+    sets[name].emplace_back(std::stod(t), std::stod(z));
+  }
+  return sets;
+}
+
+}  // namespace
+
+TEST(MpsValidation, DamBreakSurgeFront) {
+  const auto reference = read_reference();
+  ASSERT_EQ(reference.size(), 3u);
+  Scene scene;
+  auto solver = test::load_solver("dambreak.toml", {}, &scene);
+  ASSERT_TRUE(solver);
+  const double a = 0.25, g = 9.81, wall = scene.tank.width;
+  std::vector<double> T{0.0}, Z{a / a};
+  double iterations = 0.0;
+  while (solver->time() < scene.end_time) {
+    const breakwave::Status st = solver->step();
+    ASSERT_TRUE(st.ok()) << st.message();
+    iterations += solver->last_step().poisson_iterations;
+    const double front = test::surge_front(*solver);
+    T.push_back(solver->time() * std::sqrt(2.0 * g / a));
+    Z.push_back(front / a);
+    if (front >= wall - 1e-9) break;  // reached the far wall
+  }
+  int n_mps = 0, n_exp = 0, n_mm = 0;
+  const double d_mps = test::mean_abs_difference(T, Z, reference.at("ko_mps"), &n_mps);
+  const double d_exp = test::mean_abs_difference(T, Z, reference.at("ko_experiment"), &n_exp);
+  const double d_mm = test::mean_abs_difference(T, Z, reference.at("martin_moyce"), &n_mm);
+  std::printf("dam break: %lld steps to T = %.3f, %zu particles, %.1f Poisson iterations/step, max Courant %.3f\n",
+              static_cast<long long>(solver->step_count()), T.back(), solver->particles().size(),
+              iterations / double(solver->step_count()), solver->max_courant());
+  std::printf("mean |dZ|: K&O MPS %.3f (%d points), K&O experiment %.3f (%d), Martin & Moyce %.3f (%d)\n", d_mps, n_mps,
+              d_exp, n_exp, d_mm, n_mm);
+  RecordProperty("front_error_ko_mps", std::to_string(d_mps));
+  RecordProperty("front_error_ko_experiment", std::to_string(d_exp));
+  RecordProperty("front_error_martin_moyce", std::to_string(d_mm));
+  EXPECT_GE(n_mps, 5);
+  EXPECT_GE(n_exp, 7);
+  EXPECT_LE(d_mps, 0.10);
+  EXPECT_LE(d_exp, 0.35);
+}

@@ -1,0 +1,141 @@
+// Scene loading: keys, ranges, overrides, and the particles a scene builds.
+#include <gtest/gtest.h>
+
+#include "breakwave/bake/scene.hpp"
+
+using namespace breakwave::bake;
+using breakwave::bake::mps::ParticleType;
+
+namespace {
+
+const char* kTank = R"(
+[physics]
+l0 = 0.01
+[time]
+end = 0.1
+[tank]
+width = 0.2
+height = 0.15
+[[fluid]]
+x = [0.0, 0.1]
+y = [0.0, 0.1]
+)";
+
+}  // namespace
+
+TEST(MpsScene, ReadsDefaultsAndValues) {
+  auto s = parse_scene(kTank, "tank.toml");
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_DOUBLE_EQ(s->solver.l0, 0.01);
+  EXPECT_DOUBLE_EQ(s->tank.width, 0.2);
+  EXPECT_EQ(s->fluid.size(), 1u);
+  EXPECT_EQ(s->solver.source, mps::SourceTerm::mixed);
+  EXPECT_FALSE(s->wavemaker.has_value());
+}
+
+TEST(MpsScene, UnknownKeyNamesKeyAndLine) {
+  std::string text = std::string(kTank) + "[solver]\ntolerence = 1e-6\n";
+  auto s = parse_scene(text, "bad.toml");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("solver.tolerence"), std::string::npos) << s.status().message();
+  EXPECT_NE(s.status().message().find("bad.toml:13"), std::string::npos) << s.status().message();
+}
+
+TEST(MpsScene, OutOfRangeNamesKeyAndLine) {
+  std::string text = kTank;
+  text.replace(text.find("l0 = 0.01"), 9, "l0 = -0.01");
+  auto s = parse_scene(text, "bad.toml");
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("physics.l0"), std::string::npos) << s.status().message();
+  EXPECT_NE(s.status().message().find("bad.toml:3"), std::string::npos) << s.status().message();
+}
+
+TEST(MpsScene, WrongTypeAndBadEnum) {
+  auto a = parse_scene(std::string(kTank) + "[solver]\nsource = \"magic\"\n", "a.toml");
+  ASSERT_FALSE(a.ok());
+  EXPECT_NE(a.status().message().find("solver.source"), std::string::npos);
+  auto b = parse_scene(std::string(kTank) + "[solver]\nmax_iterations = 1.5\n", "b.toml");
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.status().message().find("must be an integer"), std::string::npos);
+  auto c = parse_scene("[tank]\nwidth = 1\nheight = 1\n", "c.toml");
+  ASSERT_FALSE(c.ok());
+  EXPECT_NE(c.status().message().find("fluid"), std::string::npos);
+  auto d = parse_scene("this is not toml", "d.toml");
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.status().message().find("d.toml:1"), std::string::npos);
+}
+
+TEST(MpsScene, OverridesApplyBeforeValidation) {
+  auto s = parse_scene(kTank, "tank.toml", {"solver.tolerance=1e-9", "solver.source=standard", "wavemaker.stroke=0.02",
+                                            "wavemaker.x=0.05"});
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_DOUBLE_EQ(s->solver.tolerance, 1e-9);
+  EXPECT_EQ(s->solver.source, mps::SourceTerm::standard);
+  ASSERT_TRUE(s->wavemaker.has_value());
+  EXPECT_DOUBLE_EQ(s->wavemaker->motion.stroke, 0.02);
+  auto bad = parse_scene(kTank, "tank.toml", {"physics.l0=5"});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("command line"), std::string::npos) << bad.status().message();
+  EXPECT_FALSE(parse_scene(kTank, "tank.toml", {"nokey"}).ok());
+  EXPECT_FALSE(parse_scene(kTank, "tank.toml", {"physics.l0.x=1"}).ok());
+}
+
+TEST(MpsScene, MissingFileIsIoError) {
+  auto s = load_scene("/nonexistent/scene.toml");
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.status().code(), breakwave::StatusCode::io_error);
+}
+
+TEST(MpsScene, BuildsLatticeWithWallLayers) {
+  auto s = parse_scene(kTank, "tank.toml");
+  ASSERT_TRUE(s.ok());
+  auto built = build_particles(s.value());
+  ASSERT_TRUE(built.ok()) << built.status().message();
+  const auto& p = built->particles;
+  EXPECT_EQ(p.count(ParticleType::fluid), 100u);  // 10 x 10 lattice points in the box
+  // Floor below the interior: 2 wall rows and 3 dummy rows under each of the 20 columns.
+  int floor_wall = 0, floor_dummy = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.x[i] < 0.0 || p.x[i] > 0.2 || p.y[i] > 0.0) continue;
+    (p.type[i] == ParticleType::wall ? floor_wall : floor_dummy)++;
+    EXPECT_EQ(p.type[i] == ParticleType::wall, p.y[i] > -0.02) << p.y[i];
+  }
+  EXPECT_EQ(floor_wall, 40);
+  EXPECT_EQ(floor_dummy, 60);
+  for (std::size_t i = 0; i < p.size(); ++i) EXPECT_EQ(p.id[i], static_cast<int>(i));
+}
+
+TEST(MpsScene, SlopeAndObstacleRemoveFluid) {
+  std::string text = std::string(kTank) + "[[slope]]\npoints = [[0.0, 0.05], [0.1, 0.0]]\n[[obstacle]]\nx = [0.15, 0.2]\ny = [0.0, 0.02]\n";
+  auto s = parse_scene(text, "slope.toml");
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  auto built = build_particles(s.value());
+  ASSERT_TRUE(built.ok());
+  const auto& p = built->particles;
+  EXPECT_LT(p.count(ParticleType::fluid), 100u);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.type[i] == ParticleType::fluid) {
+      EXPECT_GE(p.y[i], 0.05 * (1.0 - p.x[i] / 0.1));
+    }
+}
+
+TEST(MpsScene, WavemakerPaddleMoves) {
+  auto s = parse_scene(std::string(kTank) + "[wavemaker]\nx = 0.03\nstroke = 0.02\nperiod = 0.5\n", "wm.toml");
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  auto built = build_particles(s.value());
+  ASSERT_TRUE(built.ok());
+  ASSERT_EQ(built->motions.size(), 1u);
+  int moving = 0;
+  for (std::size_t i = 0; i < built->particles.size(); ++i)
+    if (built->particles.motion[i] == 0) {
+      ++moving;
+      EXPECT_LT(built->particles.x[i], 0.03);
+    }
+  EXPECT_EQ(moving, 15 * 5);  // 15 rows above the floor, 2 wall + 3 dummy layers
+  for (std::size_t i = 0; i < built->particles.size(); ++i)
+    if (built->particles.type[i] == ParticleType::fluid) {
+      EXPECT_GT(built->particles.x[i], 0.03);
+    }
+  auto bad = parse_scene(std::string(kTank) + "[wavemaker]\nx = 0.005\nstroke = 0.02\n", "wm.toml");
+  EXPECT_FALSE(bad.ok());
+}

@@ -1,0 +1,170 @@
+// Solver behaviour on small cases: still states stay still, failures are clear errors,
+// and the result does not depend on the thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "breakwave/bake/scene.hpp"
+
+using namespace breakwave::bake;
+using mps::ParticleType;
+
+namespace {
+
+std::string box_scene(const std::string& extra, const char* fluid = "x = [0.0, 0.1]\ny = [0.0, 0.08]") {
+  return "[physics]\nl0 = 0.01\n" + extra + "\n[time]\nend = 1.0\n[tank]\nwidth = 0.1\nheight = 0.12\n[[fluid]]\n" + fluid + "\n";
+}
+
+std::unique_ptr<mps::Solver> solver_for(const std::string& text, std::vector<std::string> overrides = {}) {
+  auto s = parse_scene(text, "test.toml", overrides);
+  EXPECT_TRUE(s.ok()) << s.status().message();
+  if (!s.ok()) return nullptr;
+  auto solver = make_solver(s.value());
+  EXPECT_TRUE(solver.ok()) << solver.status().message();
+  return solver.ok() ? std::move(solver.value()) : nullptr;
+}
+
+double max_fluid_speed(const mps::Solver& s) {
+  double v = 0.0;
+  const auto& p = s.particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.type[i] == ParticleType::fluid) v = std::max(v, std::hypot(p.vx[i], p.vy[i]));
+  return v;
+}
+
+}  // namespace
+
+TEST(MpsSolver, EmptyFluidIsClearError) {
+  mps::Particles p;
+  p.push(ParticleType::wall, 0.0, 0.0);
+  auto s = mps::Solver::create(mps::SolverSettings{}, p);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("no fluid"), std::string::npos) << s.status().message();
+}
+
+TEST(MpsSolver, BadSettingsAreErrors) {
+  mps::Particles p;
+  p.push(ParticleType::fluid, 0.0, 0.0);
+  mps::SolverSettings settings;
+  settings.l0 = -1.0;
+  EXPECT_FALSE(mps::Solver::create(settings, p).ok());
+  settings = {};
+  settings.surface_beta = 1.5;
+  EXPECT_FALSE(mps::Solver::create(settings, p).ok());
+  p.x[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(mps::Solver::create(mps::SolverSettings{}, p).ok());
+}
+
+TEST(MpsSolver, SingleFluidParticleFalls) {
+  auto s = solver_for(box_scene("", "x = [0.04, 0.05]\ny = [0.05, 0.06]"));
+  ASSERT_TRUE(s);
+  ASSERT_EQ(s->fluid_count(), 1u);
+  for (int k = 0; k < 20; ++k) ASSERT_TRUE(s->step().ok());
+  const auto& p = s->particles();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.type[i] == ParticleType::fluid) {
+      // Free fall: a lone particle is free surface, so v = g t exactly.
+      EXPECT_NEAR(p.vy[i], -9.81 * s->time(), 1e-9);
+      EXPECT_NEAR(p.vx[i], 0.0, 1e-12);
+    }
+}
+
+TEST(MpsSolver, StillBlockWithoutGravityStaysStill) {
+  auto s = solver_for(box_scene("gy = 0.0"));
+  ASSERT_TRUE(s);
+  const std::vector<double> x0 = s->particles().x, y0 = s->particles().y;
+  const std::vector<int> id0 = s->particles().id;
+  for (int k = 0; k < 50; ++k) ASSERT_TRUE(s->step().ok());
+  EXPECT_LT(max_fluid_speed(*s), 1e-9);
+  // Reordering may permute the arrays; compare by id.
+  std::vector<double> xs(x0.size()), ys(y0.size());
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    xs[static_cast<std::size_t>(id0[i])] = x0[i];
+    ys[static_cast<std::size_t>(id0[i])] = y0[i];
+  }
+  const auto& p = s->particles();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_NEAR(p.x[i], xs[static_cast<std::size_t>(p.id[i])], 1e-9);
+    EXPECT_NEAR(p.y[i], ys[static_cast<std::size_t>(p.id[i])], 1e-9);
+  }
+}
+
+TEST(MpsSolver, PoissonNotConvergedIsClearError) {
+  auto s = solver_for(box_scene(""), {"solver.max_iterations=1", "solver.tolerance=1e-14"});
+  ASSERT_TRUE(s);
+  const breakwave::Status st = s->step();
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("not converged"), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("step 1"), std::string::npos) << st.message();
+}
+
+TEST(MpsSolver, ParticleLeavingDomainIsClearError) {
+  mps::Particles p;
+  p.push(ParticleType::fluid, 0.0, 0.0);
+  p.vx[0] = 10.0;
+  mps::SolverSettings settings;
+  settings.dt = 0.01;
+  settings.domain_min_x = -1.0;
+  settings.domain_max_x = 0.5;
+  auto s = mps::Solver::create(settings, p);
+  ASSERT_TRUE(s.ok());
+  breakwave::Status st;
+  int steps = 0;
+  while (st.ok() && steps < 100) {
+    st = s.value()->step();
+    ++steps;
+  }
+  ASSERT_FALSE(st.ok());
+  EXPECT_LT(steps, 10);
+  EXPECT_NE(st.message().find("left the domain"), std::string::npos) << st.message();
+  EXPECT_NE(st.message().find("particle 0"), std::string::npos) << st.message();
+}
+
+TEST(MpsSolver, NonFiniteVelocityIsClearError) {
+  mps::Particles p;
+  p.push(ParticleType::fluid, 0.0, 0.0);
+  p.vy[0] = std::numeric_limits<double>::infinity();
+  mps::SolverSettings settings;
+  settings.dt = 1e-3;
+  auto s = mps::Solver::create(settings, p);
+  ASSERT_TRUE(s.ok());
+  const breakwave::Status st = s.value()->step();
+  ASSERT_FALSE(st.ok());
+  EXPECT_NE(st.message().find("non-finite"), std::string::npos) << st.message();
+}
+
+#ifdef _OPENMP
+TEST(MpsSolver, ResultDoesNotDependOnThreadCount) {
+  const std::string text = box_scene("", "x = [0.0, 0.04]\ny = [0.0, 0.08]");
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    auto s = solver_for(text, {"solver.reorder_interval=10"});
+    for (int k = 0; k < 40 && s; ++k) EXPECT_TRUE(s->step().ok());
+    return s;
+  };
+  const int saved = omp_get_max_threads();
+  auto one = run(1);
+  auto two = run(2);
+  auto three = run(3);
+  omp_set_num_threads(saved);
+  ASSERT_TRUE(one && two && three);
+  EXPECT_GT(max_fluid_speed(*one), 0.1);  // the column has started to collapse
+  for (const auto* other : {two.get(), three.get()}) {
+    const auto& a = one->particles();
+    const auto& b = other->particles();
+    ASSERT_EQ(a.size(), b.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.id[i], b.id[i]);
+      ASSERT_EQ(a.x[i], b.x[i]) << "particle " << a.id[i];  // bitwise, not approximately
+      ASSERT_EQ(a.y[i], b.y[i]);
+      ASSERT_EQ(a.vx[i], b.vx[i]);
+      ASSERT_EQ(a.p[i], b.p[i]);
+    }
+  }
+}
+#endif
