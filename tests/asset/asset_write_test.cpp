@@ -2,6 +2,7 @@
 // temp file is left in the directory.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstring>
@@ -90,14 +91,33 @@ TEST_F(AssetWrite, RenameFailureKeepsTheTargetAndLeavesNoTemp) {
 }
 
 TEST_F(AssetWrite, UnwritableDirectoryKeepsTheOldFile) {
-  if (::geteuid() == 0) GTEST_SKIP() << "root ignores directory permissions";
   const fs::path p = dir_ / "wave.bwave";
   ASSERT_TRUE(write_asset_file(test::make_small_asset(), p).ok());
   const std::string old = slurp(p);
-  fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec);
-  const Status s = write_asset_file(test::make_synthetic_asset({.frames = 3}), p);
+  const AssetData next = test::make_synthetic_asset({.frames = 3});
+  fs::permissions(dir_, fs::perms::owner_read | fs::perms::owner_exec | fs::perms::group_read |
+                            fs::perms::group_exec | fs::perms::others_read |
+                            fs::perms::others_exec);
+  int outcome = 0;  // 0: io_error, 1: another result, 2: could not drop root
+  if (::geteuid() != 0) {
+    outcome = write_asset_file(next, p).code() == StatusCode::io_error ? 0 : 1;
+  } else {
+    // Root ignores directory permissions, so the write is tried as user "nobody" in a
+    // child process (CI runs as root).
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(2);
+      ::_exit(write_asset_file(next, p).code() == StatusCode::io_error ? 0 : 1);
+    }
+    int st = 0;
+    ASSERT_EQ(::waitpid(pid, &st, 0), pid);
+    ASSERT_TRUE(WIFEXITED(st));
+    outcome = WEXITSTATUS(st);
+  }
   fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
-  EXPECT_EQ(s.code(), StatusCode::io_error);
+  if (outcome == 2) GTEST_SKIP() << "running as root and cannot switch to an unprivileged user";
+  EXPECT_EQ(outcome, 0) << "writing into a read-only directory did not give io_error";
   EXPECT_EQ(slurp(p), old);
   EXPECT_EQ(entries(), std::vector<std::string>{"wave.bwave"});
 }
