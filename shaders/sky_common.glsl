@@ -1,6 +1,8 @@
 // Procedural sky radiance for a unit direction (y up): a horizon-to-zenith gradient,
-// a warm haze band at the horizon, a darker sea-coloured lower hemisphere, and the sun
-// as a bright disc with a halo. Included (pasted) into sky_cube.frag.glsl at load time.
+// a darker sea-coloured lower hemisphere, and the sun as a bright disc with a halo.
+// Pasted in front of sky_cube.frag.glsl (the environment map) and sky_background.frag.glsl
+// (the background), so both show the same sky. Powers are written as repeated squaring
+// and sqrt: on llvmpipe pow() is exp2(log2()) per pixel and costs several times more.
 uniform vec3 u_sun_dir;     // unit, towards the sun
 uniform vec3 u_sun_color;
 
@@ -9,10 +11,11 @@ vec3 sky_radiance(vec3 d) {
   vec3 zenith = vec3(0.18, 0.38, 0.72);
   vec3 horizon = vec3(0.70, 0.80, 0.90);
   vec3 below = vec3(0.20, 0.30, 0.36);
-  vec3 c = up >= 0.0 ? mix(horizon, zenith, pow(up, 0.5))
+  vec3 c = up >= 0.0 ? mix(horizon, zenith, sqrt(up))
                      : mix(horizon, below, clamp(-up * 6.0, 0.0, 1.0));
   float s = max(dot(d, u_sun_dir), 0.0);
-  c += u_sun_color * (0.25 * pow(s, 8.0) + 0.6 * pow(s, 64.0));
+  float s2 = s * s, s4 = s2 * s2, s8 = s4 * s4, s16 = s8 * s8, s64 = s16 * s16 * s16 * s16;
+  c += u_sun_color * (0.25 * s8 + 0.6 * s64);
   c += u_sun_color * smoothstep(0.9990, 0.9995, s) * 4.0;  // the disc (~1.5 degrees)
   return c;
 }

@@ -88,7 +88,8 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererSettings& setti
   Result<GLuint> ground = detail::build_program({"ground.vert.glsl"}, {"ground.frag.glsl"});
   if (!ground) return ground.status();
   m.ground.id = ground.value();
-  Result<GLuint> sky = detail::build_program({"fullscreen.vert.glsl"}, {"sky.frag.glsl"});
+  Result<GLuint> sky = detail::build_program({"fullscreen.vert.glsl"},
+                                             {"version330.glsl", "sky_common.glsl", "sky_background.frag.glsl"});
   if (!sky) return sky.status();
   m.sky.id = sky.value();
   Result<GLuint> spray = detail::build_program({"spray.vert.glsl"}, {"spray.frag.glsl"});
@@ -125,7 +126,9 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererSettings& setti
   m.sky.world_from_view = loc(m.sky.id, "u_world_from_view");
   m.sky.inv_proj_scale = loc(m.sky.id, "u_inv_proj_scale");
   glUseProgram(m.sky.id);
-  glUniform1i(loc(m.sky.id, "u_sky"), 0);
+  const glm::vec3 sun = glm::normalize(settings.sun_direction);
+  glUniform3f(loc(m.sky.id, "u_sun_dir"), sun.x, sun.y, sun.z);
+  glUniform3f(loc(m.sky.id, "u_sun_color"), settings.sun_color.x, settings.sun_color.y, settings.sun_color.z);
   m.spray.view_proj = loc(m.spray.id, "u_view_proj");
   m.spray.pixels_per_unit = loc(m.spray.id, "u_pixels_per_unit");
   m.spray.max_point_size = loc(m.spray.id, "u_max_point_size");
@@ -293,6 +296,8 @@ void Renderer::draw(const OrbitCamera& camera) {
       glUniform1f(p.refraction_scale, s.refraction_scale);
       glUniform1f(p.glint_power, s.glint_power);
       glUniform1i(p.refraction, s.refraction ? 1 : 0);
+      glActiveTexture(GL_TEXTURE0);
+      glBindTexture(GL_TEXTURE_CUBE_MAP, m.sky_cube);
       if (s.refraction) {
         glActiveTexture(GL_TEXTURE1);
         glBindTexture(GL_TEXTURE_2D, m.behind.color());
@@ -316,9 +321,8 @@ void Renderer::draw(const OrbitCamera& camera) {
   }
 
   // 4. The sky last, only where neither ground nor water was drawn (it sits at the far
-  // plane), so no sky pixel is shaded only to be covered by water.
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_CUBE_MAP, m.sky_cube);
+  // plane), so no sky pixel is shaded only to be covered by water. It evaluates the same
+  // procedural sky as the cube map, per pixel, so the sun disc stays sharp.
   glUseProgram(m.sky.id);
   const glm::mat3 world_from_view = glm::transpose(glm::mat3(view));  // inverse of a rotation
   glUniformMatrix3fv(m.sky.world_from_view, 1, GL_FALSE, glm::value_ptr(world_from_view));

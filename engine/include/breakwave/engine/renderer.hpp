@@ -1,4 +1,5 @@
 // Renderer: draws a FrameGeometry (water surface, spray) over a ground mesh and a sky.
+// Note: sun_direction/sun_color are read at create() (the sky is baked then).
 //
 // Per frame: upload() copies the geometry into GPU buffers that are reused (they grow
 // only when a frame is larger than any before); draw() renders, one draw call per kind:
@@ -7,7 +8,8 @@
 //      thickness of water for absorption);
 //   3. the water surface, with reflection from a procedural sky cube map made at
 //      create(), Schlick Fresnel, Beer-Lambert absorption, a sun glint and foam;
-//   4. the sky background from the same cube map, only where nothing else was drawn;
+//   4. the sky background (the cube map's procedural sky, per pixel), only where nothing
+//      else was drawn;
 //   5. spray as soft point sprites, alpha-blended, sized by distance.
 // The result stays in the renderer's framebuffer: read_pixels() or present().
 // A GL 3.3+ core context must be current on the calling thread for every call.

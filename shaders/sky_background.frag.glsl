@@ -1,7 +1,6 @@
-#version 330 core
-// Sky background: the view ray through each pixel looks up the environment cube map.
+// Sky background, evaluated per pixel from the same procedural sky the cube map holds:
+// on llvmpipe a few ALU operations cost less than a cube-map fetch.
 in vec2 v_ndc;
-uniform samplerCube u_sky;
 uniform mat3 u_world_from_view;  // camera rotation
 uniform vec2 u_inv_proj_scale;   // (1 / P[0][0], 1 / P[1][1])
 out vec4 o_color;
@@ -9,5 +8,5 @@ void main() {
   // A view-space ray is linear in NDC (for a perspective without shear), so no inverse
   // of the full view-projection per pixel is needed.
   vec3 ray_view = vec3(v_ndc * u_inv_proj_scale, -1.0);
-  o_color = vec4(texture(u_sky, u_world_from_view * ray_view).rgb, 1.0);
+  o_color = vec4(sky_radiance(normalize(u_world_from_view * ray_view)), 1.0);
 }
