@@ -1,5 +1,5 @@
 // Smooth vertex normals and the final vertex write. The normal at a vertex is the cross
-// product of the tangent across the lines (from the mean tiling neighbour on the previous
+// product of the tangent across the lines (from the nearest tiling neighbour on the previous
 // line to the one on the next) and the tangent along its outline (central differences):
 // the grid-like structure of the surface gives smooth normals without a pass over triangles.
 #include <cmath>

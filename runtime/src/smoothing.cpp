@@ -1,51 +1,53 @@
-// The second smoothing pass (paper sec. 3.3): each vertex moves towards the mean of the
-// vertices it is joined to on the adjacent lines by the tiling, so the small phase
+// The second smoothing pass (paper sec. 3.3): each vertex moves towards the mean of its
+// nearest tiling neighbours on the two adjacent lines, so the small phase
 // differences between lines do not show as ridges along z. Only the part of that move
 // across its own outline is kept (the part along the outline would slide vertices along
 // it, which distorts the outline where vertices are sparse, e.g. after decimation, and
 // at its ends); z stays the line's.
+#include <cmath>
+
 #include "wave_instance_impl.hpp"
 
 namespace breakwave {
 
 void WaveInstance::Impl::gather_neighbours(uint32_t b, const float* sx, const float* sy,
                                            BuildWorker::Impl& w) const {
-  // The tiling edges of a strip form a monotone staircase (both ends non-decreasing) that
-  // visits every vertex of both outlines, so the edges of one vertex are one consecutive run:
-  // sum each run in registers and store it once (no read-modify-write chains through memory).
+  // A vertex's neighbour on an adjacent line is the nearest of the vertices the tiling joins it
+  // to there (not their mean: a fan of many vertices along a curve has its mean inside the
+  // curve, which would pull sparse, e.g. decimated, outlines off their shape). The tiling edges
+  // of a strip form a monotone staircase (both ends non-decreasing) that visits every vertex of
+  // both outlines, so the edges of one vertex are one consecutive run.
   const uint32_t n = vbase[b + 1] - vbase[b];
+  const float* own_x = sx + vbase[b];
+  const float* own_y = sy + vbase[b];
   BuildWorker::Impl::Neighbours* nb = w.nb.data();
-  if (b > 0 && strip_after[b - 1] >= 0 && n > 0) {  // strip (b-1, b): this line is its second outline
-    const uint32_t s = uint32_t(strip_after[b - 1]), other = vbase[b - 1];
-    const CrossEdge* e = edges.data() + edge_base[s];
-    const CrossEdge* end = edges.data() + edge_base[s + 1];
+  const auto nearest_runs = [&](const CrossEdge* e, const CrossEdge* end, bool own_is_b, uint32_t other,
+                                float BuildWorker::Impl::Neighbours::*out_x, float BuildWorker::Impl::Neighbours::*out_y,
+                                uint32_t BuildWorker::Impl::Neighbours::*out_n) {
     while (e < end) {
-      const uint32_t v = e->b;
-      float x = 0, y = 0;
-      uint32_t count = 0;
-      for (; e < end && e->b == v; ++e, ++count) {
-        x += sx[other + e->a];
-        y += sy[other + e->a];
+      const uint32_t v = own_is_b ? e->b : e->a;
+      const float vx = own_x[v], vy = own_y[v];
+      float best = INFINITY, bx = vx, by = vy;
+      for (; e < end && (own_is_b ? e->b : e->a) == v; ++e) {
+        const uint32_t o = other + (own_is_b ? e->a : e->b);
+        const float dx = sx[o] - vx, dy = sy[o] - vy, d = dx * dx + dy * dy;
+        if (d < best) best = d, bx = sx[o], by = sy[o];
       }
-      nb[v].prev_x = x, nb[v].prev_y = y, nb[v].prev_n = count;
+      nb[v].*out_x = bx, nb[v].*out_y = by, nb[v].*out_n = 1;
     }
+  };
+  using N = BuildWorker::Impl::Neighbours;
+  if (b > 0 && strip_after[b - 1] >= 0 && n > 0) {  // strip (b-1, b): this line is its second outline
+    const uint32_t s = uint32_t(strip_after[b - 1]);
+    nearest_runs(edges.data() + edge_base[s], edges.data() + edge_base[s + 1], true, vbase[b - 1], &N::prev_x,
+                 &N::prev_y, &N::prev_n);
   } else {
     for (uint32_t i = 0; i < n; ++i) nb[i].prev_x = nb[i].prev_y = 0, nb[i].prev_n = 0;
   }
   if (strip_after[b] >= 0 && n > 0) {  // strip (b, b+1): this line is its first outline
-    const uint32_t s = uint32_t(strip_after[b]), other = vbase[b + 1];
-    const CrossEdge* e = edges.data() + edge_base[s];
-    const CrossEdge* end = edges.data() + edge_base[s + 1];
-    while (e < end) {
-      const uint32_t v = e->a;
-      float x = 0, y = 0;
-      uint32_t count = 0;
-      for (; e < end && e->a == v; ++e, ++count) {
-        x += sx[other + e->b];
-        y += sy[other + e->b];
-      }
-      nb[v].next_x = x, nb[v].next_y = y, nb[v].next_n = count;
-    }
+    const uint32_t s = uint32_t(strip_after[b]);
+    nearest_runs(edges.data() + edge_base[s], edges.data() + edge_base[s + 1], false, vbase[b + 1], &N::next_x,
+                 &N::next_y, &N::next_n);
   } else {
     for (uint32_t i = 0; i < n; ++i) nb[i].next_x = nb[i].next_y = 0, nb[i].next_n = 0;
   }

@@ -19,7 +19,7 @@ struct BuildWorker::Impl {
     uint32_t frame_a = 0, frame_b = 0, strip = 0;
   };
   std::vector<CachedStrip> strip_cache;
-  // Sums of a vertex's tiling neighbours on the previous / next built line, and their counts.
+  // A vertex's nearest tiling neighbour on the previous / next built line (count 0: none).
   struct Neighbours {
     float prev_x, prev_y, next_x, next_y;
     uint32_t prev_n, next_n;

@@ -2,7 +2,7 @@
 // the full-quality surface's vertices to the LOD surface) next to the build time it saves
 // (median thread-CPU time of build() over many frames). Prints a Markdown table.
 //
-//   build-*/tests/runtime/lod_error [frames]
+//   build-*/tests/runtime/lod_error [frames] [smoothing passes for every row, default 1]
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -129,10 +129,11 @@ int main(int argc, char** argv) {
   const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 60;
   auto asset = testing::make_synthetic_asset();
   WaveSettings base;  // 256 lines, defaults
+  if (argc > 2) base.smoothing.passes = uint32_t(std::clamp(std::atoi(argv[2]), 0, 16));
   View view;
   view.eye = {3.0f, 1.5f, -1.0f};  // 1 m before line 0, looking along the crest
   std::vector<Knob> knobs;
-  knobs.push_back({"full quality (256 lines, defaults)", base});
+  knobs.push_back({"full quality (256 lines, smoothing passes " + std::to_string(base.smoothing.passes) + ")", base});
   for (float tol : {0.0005f, 0.001f, 0.002f, 0.005f}) {
     Knob k{"decimation " + std::to_string(tol * 1000).substr(0, 3) + " mm", base};
     k.settings.lod.decimation_tolerance = tol;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <vector>
 
@@ -80,6 +81,7 @@ TEST(Noise, SpectralSlopeMatchesBetaOverADecade) {
   for (float beta : {0.0f, 1.0f, 2.0f, 3.0f}) {
     NoiseTable t = make(beta);
     const double slope = spectral_slope(t, 8, 80);
+    std::printf("beta %.1f: measured spectral slope %.3f over f = 8 .. 80\n", beta, slope);
     EXPECT_NEAR(slope, -double(beta), 0.3) << "beta " << beta;
   }
 }
