@@ -144,6 +144,7 @@ int main(int argc, char** argv) {
   glm::vec3 lo(0.0f), hi(1.0f);
   if (!engine::geometry_bounds(geometry, lo, hi)) std::fprintf(stderr, "breakwave-bench: warning: empty first frame\n");
   engine::OrbitCamera camera = engine::frame_bounds(lo, hi);
+  camera.distance *= 0.7f;  // the same view as breakwave-play opens with
   const float aspect = static_cast<float>(width) / static_cast<float>(height);
   const View view = engine::make_view(camera, aspect, true);
 

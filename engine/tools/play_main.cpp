@@ -2,7 +2,8 @@
 //
 // Mouse: left-drag orbits, right-drag or wheel zooms, middle-drag pans.
 // Keys: W/A/S/D/Q/E fly the target, Space pauses, N steps one frame while paused,
-// +/- doubles/halves the lines, R toggles refraction (lean water), P spray, F wireframe,
+// +/- doubles/halves the lines, L cycles outline decimation (off, 2, 5 mm), T toggles
+// distant-line thinning, R toggles refraction (lean water), P spray, F wireframe,
 // O outlines, C writes a screenshot PNG, Esc quits. Frame stats are in the title bar.
 #include <SDL.h>
 
@@ -76,6 +77,14 @@ void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::Rende
         case SDLK_MINUS: case SDLK_KP_MINUS:
           if (wave.set_lines(std::max(wave.lines() / 2, 2u)).ok()) lines_changed = true;
           break;
+        case SDLK_l: {  // LOD: outline decimation tolerance off -> 2 mm -> 5 mm -> off
+          const float next = wave.decimation_tolerance() <= 0.0f ? 0.002f : wave.decimation_tolerance() < 0.004f ? 0.005f : 0.0f;
+          (void)wave.set_lod(next, wave.thinning_distance());
+          break;
+        }
+        case SDLK_t:  // LOD: thin lines beyond a distance of the camera's distance to the target
+          (void)wave.set_lod(wave.decimation_tolerance(), wave.thinning_distance() > 0.0f ? 0.0f : camera.distance);
+          break;
         case SDLK_r: rs.refraction = !rs.refraction; break;
         case SDLK_p: rs.spray = !rs.spray; break;
         case SDLK_f: rs.wireframe = !rs.wireframe; break;
@@ -97,8 +106,8 @@ bool parse_size(const std::string& text, int& w, int& h) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Interactive viewer: orbit with the mouse, Space pauses, N steps, +/- lines, R/P/F/O toggle "
-               "refraction, spray, wireframe, outlines, C screenshot, Esc quits.",
+  CLI::App app{"Interactive viewer: orbit with the mouse, Space pauses, N steps, +/- lines, L decimation, "
+               "T thinning, R/P/F/O toggle refraction, spray, wireframe, outlines, C screenshot, Esc quits.",
                "breakwave-play"};
   app.set_version_flag("--version", BREAKWAVE_VERSION);
   tools::SourceOptions source_options;
@@ -229,9 +238,10 @@ int main(int argc, char** argv) {
     ++frames_since_title;
     if (Clock::now() - last_title > std::chrono::milliseconds(500)) {
       char title[256];
-      std::snprintf(title, sizeof title, "breakwave-play | %.1f fps (%.1f ms) | %u lines | %zu tris | %zu sprites%s",
+      std::snprintf(title, sizeof title, "breakwave-play | %.1f fps (%.1f ms) | %u lines | %zu tris | %zu sprites | lod %.3g m, %.3g m%s",
                     1000.0 * frames_since_title / frame_ms_sum, frame_ms_sum / frames_since_title, wave.lines(),
-                    geometry.indices.size() / 3, geometry.sprites.size(), st.paused ? " | paused" : "");
+                    geometry.indices.size() / 3, geometry.sprites.size(), wave.decimation_tolerance(),
+                    wave.thinning_distance(), st.paused ? " | paused" : "");
       window.value()->set_title(title);
       last_title = Clock::now();
       frames_since_title = 0;

@@ -37,3 +37,16 @@ Status WaveSource::set_lines(uint32_t lines) {
 }
 
 }  // namespace breakwave::tools
+
+namespace breakwave::tools {
+
+Status WaveSource::set_lod(float decimation_tolerance, float thinning_distance) {
+  const SourceOptions previous = options_;
+  options_.decimation_tolerance = decimation_tolerance;
+  options_.thinning_distance = thinning_distance;
+  Status s = set_lines(options_.lines);
+  if (!s.ok()) options_ = previous;
+  return s;
+}
+
+}  // namespace breakwave::tools

@@ -33,6 +33,10 @@ class WaveSource {
   // Rebuilds the instance with another line count (quality up/down); time restarts.
   Status set_lines(uint32_t lines);
   uint32_t lines() const { return options_.lines; }
+  // Rebuilds the instance with other LOD knobs (see LodSettings); time restarts.
+  Status set_lod(float decimation_tolerance, float thinning_distance);
+  float decimation_tolerance() const { return options_.decimation_tolerance; }
+  float thinning_distance() const { return options_.thinning_distance; }
 
   const std::vector<Vec2f>& ground_profile() const { return ground_; }
   float world_scale() const { return options_.world_scale; }
