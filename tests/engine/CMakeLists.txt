@@ -16,7 +16,6 @@ endif()
 # opens a window through SDL's offscreen driver (no X server), plays and screenshots.
 if(TARGET breakwave-bench)
   set(out ${CMAKE_CURRENT_BINARY_DIR})
-  file(REMOVE ${out}/bench_synthetic.json ${out}/bench_synthetic.png ${out}/play_synthetic.png)
   add_test(NAME engine.bench.synthetic COMMAND ${CMAKE_COMMAND}
     "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--frames;4;--warmup;1;--lines;32;--size;160x90;--json;${out}/bench_synthetic.json;--png;${out}/bench_synthetic.png"
     "-DFILES=${out}/bench_synthetic.json;${out}/bench_synthetic.png"
