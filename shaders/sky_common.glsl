@@ -6,16 +6,22 @@
 uniform vec3 u_sun_dir;     // unit, towards the sun
 uniform vec3 u_sun_color;
 
+// Below this elevation (d.y < -1/6, about -9.6 degrees) the sky is exactly the flat
+// `below` colour, so the renderer clears to it and shades only the rows above
+// (kSkyFlatBelow in renderer.cpp must match).
+const float kFlatBelow = 1.0 / 6.0;
+
 vec3 sky_radiance(vec3 d) {
   float up = d.y;
   vec3 zenith = vec3(0.18, 0.38, 0.72);
   vec3 horizon = vec3(0.70, 0.80, 0.90);
   vec3 below = vec3(0.20, 0.30, 0.36);
   vec3 c = up >= 0.0 ? mix(horizon, zenith, sqrt(up))
-                     : mix(horizon, below, clamp(-up * 6.0, 0.0, 1.0));
+                     : mix(horizon, below, clamp(-up / kFlatBelow, 0.0, 1.0));
   float s = max(dot(d, u_sun_dir), 0.0);
   float s2 = s * s, s4 = s2 * s2, s8 = s4 * s4, s16 = s8 * s8, s64 = s16 * s16 * s16 * s16;
-  c += u_sun_color * (0.25 * s8 + 0.6 * s64);
+  float fade = clamp(1.0 + up / kFlatBelow, 0.0, 1.0);  // no halo in the flat part
+  c += u_sun_color * fade * (0.25 * s8 + 0.6 * s64);
   c += u_sun_color * smoothstep(0.9990, 0.9995, s) * 4.0;  // the disc (~1.5 degrees)
   return c;
 }

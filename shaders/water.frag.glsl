@@ -34,7 +34,8 @@ void main() {
   vec3 v = normalize(u_eye - v_world);
   if (dot(n, v) < 0.0) n = -n;  // the inside of an overturning lip faces the camera
   float cos_theta = clamp(dot(n, v), 0.0, 1.0);
-  float fresnel = kF0 + (1.0 - kF0) * pow(1.0 - cos_theta, 5.0);  // Schlick 1994
+  float m = 1.0 - cos_theta, m2 = m * m;
+  float fresnel = kF0 + (1.0 - kF0) * (m2 * m2 * m);  // Schlick 1994; (1 - cos)^5 without pow()
   vec3 r = reflect(-v, n);
   vec3 reflected = texture(u_sky, r).rgb;
 

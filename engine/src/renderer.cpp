@@ -25,6 +25,25 @@ double ms_since(Clock::time_point start) {
   return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
+// The procedural sky (shaders/sky_common.glsl) is the flat colour kSkyBelow for every
+// direction more than kSkyFlatBelow (in y of the unit direction) below the horizon.
+constexpr float kSkyFlatBelow = 1.0f / 6.0f;
+constexpr glm::vec3 kSkyBelow{0.20f, 0.30f, 0.36f};
+
+// The lowest framebuffer row whose pixels may see sky above the flat part, for a camera
+// without roll (the orbit camera's lookAt keeps +y up): along a row the view rays rise
+// towards the left and right edges, so the row is tested at its centre and both edges.
+int first_sky_row(const glm::mat3& world_from_view, const glm::mat4& proj, int height) {
+  for (int row = 0; row < height; ++row) {
+    const float v = (2.0f * (static_cast<float>(row) + 1.0f)) / static_cast<float>(height) - 1.0f;  // row top
+    for (float u : {-1.0f, 0.0f, 1.0f}) {
+      const glm::vec3 d = glm::normalize(world_from_view * glm::vec3(u / proj[0][0], v / proj[1][1], -1.0f));
+      if (d.y > -kSkyFlatBelow) return row;
+    }
+  }
+  return height;
+}
+
 // Uniform locations of a program, looked up once.
 struct WaterProgram {
   GLuint id = 0;
@@ -246,7 +265,9 @@ void Renderer::draw(const OrbitCamera& camera) {
   glDepthMask(GL_TRUE);
   glDisable(GL_BLEND);
   glDisable(GL_CULL_FACE);  // ground and water are open sheets seen from both sides
-  glClear(GL_DEPTH_BUFFER_BIT);  // every colour pixel is written by ground, water or sky
+  // The clear is the sky's flat lower part; the sky pass shades only the rows above it.
+  glClearColor(kSkyBelow.x, kSkyBelow.y, kSkyBelow.z, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   // 1. Ground.
   if (m.ground_index_count > 0) {
@@ -323,14 +344,20 @@ void Renderer::draw(const OrbitCamera& camera) {
   // 4. The sky last, only where neither ground nor water was drawn (it sits at the far
   // plane), so no sky pixel is shaded only to be covered by water. It evaluates the same
   // procedural sky as the cube map, per pixel, so the sun disc stays sharp.
-  glUseProgram(m.sky.id);
   const glm::mat3 world_from_view = glm::transpose(glm::mat3(view));  // inverse of a rotation
-  glUniformMatrix3fv(m.sky.world_from_view, 1, GL_FALSE, glm::value_ptr(world_from_view));
-  glUniform2f(m.sky.inv_proj_scale, 1.0f / proj[0][0], 1.0f / proj[1][1]);
-  glDepthMask(GL_FALSE);
-  glBindVertexArray(m.empty_vao);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glDepthMask(GL_TRUE);
+  const int sky_row = first_sky_row(world_from_view, proj, h);
+  if (sky_row < h) {
+    glUseProgram(m.sky.id);
+    glUniformMatrix3fv(m.sky.world_from_view, 1, GL_FALSE, glm::value_ptr(world_from_view));
+    glUniform2f(m.sky.inv_proj_scale, 1.0f / proj[0][0], 1.0f / proj[1][1]);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, sky_row, w, h - sky_row);
+    glBindVertexArray(m.empty_vao);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glDisable(GL_SCISSOR_TEST);
+    glDepthMask(GL_TRUE);
+  }
 
   // 5. Spray: depth-tested against the scene but not writing depth, blended over.
   if (s.spray && m.sprite_count > 0) {
