@@ -92,22 +92,27 @@ Jitter measure(const OutlineSettings& settings, double sigma) {
 TEST(OutlineJitter, RefinementReducesJitter) {
   std::printf("outline jitter, synthetic wave (l0 = %.3f m, a = %.3f m, %d frames at 1/120 s)\n", kL0, kAmp,
               static_cast<int>(2 * kPeriod / kInterval));
-  std::printf("%-8s %-8s %-10s %14s %14s\n", "mode", "smooth", "disorder", "error_rms/l0", "jitter_rms/l0");
+  std::printf("%-10s %-8s %-10s %14s %14s\n", "mode", "smooth", "disorder", "error_rms/l0", "jitter_rms/l0");
   for (double sigma : {0.0, 0.05, 0.1}) {
-    Jitter result[2][2];
-    for (int refine = 0; refine < 2; ++refine)
+    // [mode][smooth]; modes: grid, refined bilinear, refined quadratic.
+    Jitter result[3][2];
+    const char* names[3] = {"grid", "bilinear", "quadratic"};
+    for (int mode = 0; mode < 3; ++mode)
       for (int smooth = 0; smooth < 2; ++smooth) {
         OutlineSettings s;
-        s.refine = refine;
+        s.refine = mode > 0;
+        s.splat = mode == 2 ? OutlineSplat::quadratic : OutlineSplat::bilinear;
         s.smoothing.iterations = smooth ? 4 : 0;
-        result[refine][smooth] = measure(s, sigma);
-        std::printf("%-8s %-8s %-10.2f %14.4f %14.4f\n", refine ? "refined" : "grid", smooth ? "taubin4" : "off",
-                    sigma, result[refine][smooth].error_rms / kL0, result[refine][smooth].jitter_rms / kL0);
+        result[mode][smooth] = measure(s, sigma);
+        std::printf("%-10s %-8s %-10.2f %14.4f %14.4f\n", names[mode], smooth ? "taubin4" : "off", sigma,
+                    result[mode][smooth].error_rms / kL0, result[mode][smooth].jitter_rms / kL0);
       }
     // The claim the refinement is kept for: less jitter, with or without the smoothing pass.
-    EXPECT_LT(result[1][1].jitter_rms, 0.75 * result[0][1].jitter_rms) << "disorder " << sigma;
-    EXPECT_LT(result[1][0].jitter_rms, 0.75 * result[0][0].jitter_rms) << "disorder " << sigma;
-    EXPECT_LT(result[1][1].error_rms, result[0][1].error_rms) << "disorder " << sigma;
+    for (int mode = 1; mode < 3; ++mode) {
+      EXPECT_LT(result[mode][1].jitter_rms, 0.75 * result[0][1].jitter_rms) << names[mode] << ", disorder " << sigma;
+      EXPECT_LT(result[mode][0].jitter_rms, 0.75 * result[0][0].jitter_rms) << names[mode] << ", disorder " << sigma;
+      EXPECT_LT(result[mode][1].error_rms, result[0][1].error_rms) << names[mode] << ", disorder " << sigma;
+    }
   }
 }
 

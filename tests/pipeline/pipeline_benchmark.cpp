@@ -44,7 +44,8 @@ ParticleFrame beach_frame(int scale) {
 void BM_OutlineExtract(benchmark::State& state) {
   const ParticleFrame f = beach_frame(static_cast<int>(state.range(0)));
   OutlineSettings s;
-  s.refine = state.range(1) != 0;
+  s.refine = state.range(1) != 0;  // 0: grid, 1: refined bilinear, 2: refined quadratic
+  s.splat = state.range(1) == 2 ? OutlineSplat::quadratic : OutlineSplat::bilinear;
   OutlineExtractor ex(s);
   std::vector<Vec2f> out;
   for (auto _ : state) {
@@ -54,7 +55,7 @@ void BM_OutlineExtract(benchmark::State& state) {
   state.counters["particles"] = static_cast<double>(f.size());
   state.counters["vertices"] = static_cast<double>(out.size());
 }
-BENCHMARK(BM_OutlineExtract)->ArgNames({"scale", "refine"})->ArgsProduct({{1, 4}, {0, 1}})
+BENCHMARK(BM_OutlineExtract)->ArgNames({"scale", "mode"})->ArgsProduct({{1, 4}, {0, 1, 2}})
     ->Unit(benchmark::kMicrosecond);
 
 void BM_SplashSelect(benchmark::State& state) {

@@ -13,6 +13,14 @@ Status bad(std::string what) { return {StatusCode::invalid_argument, "outline: "
 
 bool finite_position(float x, float y) { return std::isfinite(x) && std::isfinite(y); }
 
+// 1D quadratic B-spline weights of the points at offsets -1, 0, +1 from the nearest grid
+// point, for a particle at offset d in [-1/2, 1/2] from it; they sum to 1.
+void quadratic_weights(float d, float w[3]) {
+  w[0] = 0.5f * (0.5f - d) * (0.5f - d);
+  w[1] = 0.75f - d * d;
+  w[2] = 0.5f * (0.5f + d) * (0.5f + d);
+}
+
 // Unit normals by index (0: +x, 1: +y, 2: -x, 3: -y); rot90(n_k) = n_{k+1}.
 constexpr int kNormalX[4] = {1, 0, -1, 0};
 constexpr int kNormalY[4] = {0, 1, 0, -1};
@@ -41,11 +49,12 @@ Status OutlineExtractor::build_grid(const ParticleFrame& frame) {
   if (!(xmin <= xmax)) return {};  // no fluid: empty grid
 
   // The grid is anchored at world multiples of the cell so it does not shift with the
-  // fluid's extent from frame to frame; a margin of two points keeps the outermost rows
-  // empty, so every border is closed and every neighbour lookup is in range.
+  // fluid's extent from frame to frame; a margin of three points (one more than the widest
+  // splat reaches) keeps the outermost rows empty, so every border is closed and every
+  // neighbour lookup is in range.
   cell_ = frame.l0 * settings_.cell_scale;
-  const double i0 = std::floor(xmin / cell_) - 2, j0 = std::floor(ymin / cell_) - 2;
-  const double w = std::floor(xmax / cell_) - i0 + 3, h = std::floor(ymax / cell_) - j0 + 3;
+  const double i0 = std::floor(xmin / cell_) - 3, j0 = std::floor(ymin / cell_) - 3;
+  const double w = std::floor(xmax / cell_) - i0 + 5, h = std::floor(ymax / cell_) - j0 + 5;
   if (w * h > static_cast<double>(settings_.max_grid_points))
     return bad("the fluid spans " + std::to_string(static_cast<long long>(w)) + " x " +
                std::to_string(static_cast<long long>(h)) +
@@ -72,13 +81,27 @@ Status OutlineExtractor::build_grid(const ParticleFrame& frame) {
       continue;
     }
     // Each fluid particle marks its four surrounding points (section 3.1) and adds its
-    // bilinear weights there; on a lattice of spacing cell the bulk density is 1.
-    const float fx = static_cast<float>(u - fi), fy = static_cast<float>(v - fj);
-    density_[p] += (1 - fx) * (1 - fy);
-    density_[p + 1] += fx * (1 - fy);
-    density_[up] += (1 - fx) * fy;
-    density_[up + 1] += fx * fy;
+    // weights to the density; on a lattice of spacing cell the bulk density is 1.
     inside_[p] = inside_[p + 1] = inside_[up] = inside_[up + 1] = 1;
+    if (settings_.splat == OutlineSplat::bilinear) {
+      const float fx = static_cast<float>(u - fi), fy = static_cast<float>(v - fj);
+      density_[p] += (1 - fx) * (1 - fy);
+      density_[p + 1] += fx * (1 - fy);
+      density_[up] += (1 - fx) * fy;
+      density_[up + 1] += fx * fy;
+    } else {
+      // Quadratic B-spline on the 3 x 3 points around the nearest one (as in MPM): a smoother
+      // density that closes single-particle gaps in the surface.
+      const double ri = std::round(u), rj = std::round(v);
+      float wx[3], wy[3];
+      quadratic_weights(static_cast<float>(u - ri), wx);
+      quadratic_weights(static_cast<float>(v - rj), wy);
+      const size_t c = static_cast<size_t>(rj) * static_cast<size_t>(width_) + static_cast<size_t>(ri);
+      for (int dj = -1; dj <= 1; ++dj) {
+        float* row = &density_[c + static_cast<size_t>(dj * width_)];
+        for (int di = -1; di <= 1; ++di) row[di] += wx[di + 1] * wy[dj + 1];
+      }
+    }
   }
   if (settings_.refine) {
     // Bulk density of a lattice of spacing l0 on a grid of spacing cell is (cell / l0)^2.

@@ -25,10 +25,17 @@
 
 namespace breakwave::bake {
 
+// How a fluid particle spreads onto the density grid of the refined border.
+enum class OutlineSplat : uint8_t {
+  bilinear,   // its four surrounding points, bilinear weights
+  quadratic,  // the 3 x 3 points around the nearest one, quadratic B-spline weights (smoother)
+};
+
 struct OutlineSettings {
   float cell_scale = 1.0f;   // grid spacing as a multiple of l0 (the paper: 1)
   bool refine = true;        // sub-cell border from the splatted density (see above)
   float iso = 0.5f;          // refined border: density level, fraction of a full lattice cell
+  OutlineSplat splat = OutlineSplat::bilinear;  // refined border: density kernel
   TaubinSettings smoothing;  // iterations = 0 switches smoothing off
   // Largest grid (points) a frame may need; a frame whose fluid spans more is refused
   // (a blown-up simulation), rather than allocating without bound.
