@@ -36,31 +36,45 @@ void BM_DamBreakStep(benchmark::State& state) {
 #ifdef _OPENMP
   omp_set_num_threads(int(state.range(1)));
 #endif
-  auto s = dambreak(l0);
+  // Steps are timed while the surge runs along the floor (t in [0.05, 0.3] s); the scene
+  // restarts, untimed, before the front reaches the far wall.
+  auto fresh = [&] {
+    auto s = dambreak(l0);
+    while (s && s->time() < 0.05) (void)s->step();
+    return s;
+  };
+  auto s = fresh();
   if (!s) {
     state.SkipWithError("scene");
     return;
   }
-  for (int k = 0; k < 100; ++k) (void)s->step();
-  double iterations = 0.0;
+  double iterations = 0.0, seconds = 0.0;
   std::int64_t steps = 0;
   for (auto _ : state) {
+    if (s->time() > 0.3) {
+      state.PauseTiming();
+      s = fresh();
+      state.ResumeTiming();
+    }
+    const auto t0 = std::chrono::steady_clock::now();
     if (!s->step().ok()) {
       state.SkipWithError("step failed");
       break;
     }
+    seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     iterations += s->last_step().poisson_iterations;
     ++steps;
   }
-  state.counters["particles"] = double(s->particles().size());
-  state.counters["poisson_it"] = steps > 0 ? iterations / double(steps) : 0.0;
-  state.counters["ms_per_1000"] =
-      benchmark::Counter(1e3 * 1000.0 / double(s->particles().size()), benchmark::Counter::kIsIterationInvariantRate |
-                                                                              benchmark::Counter::kInvert);
+  if (steps == 0) return;
+  const double n = double(s->particles().size());
+  state.counters["particles"] = n;
+  state.counters["poisson_it"] = iterations / double(steps);
+  state.counters["ms_step"] = 1e3 * seconds / double(steps);
+  state.counters["ms_step_per_1000"] = 1e3 * seconds / double(steps) / (n / 1000.0);
 }
 // Arguments: l0 in 1e-4 m, threads.
 BENCHMARK(BM_DamBreakStep)->Args({200, 1})->Args({140, 1})->Args({100, 1})->Args({100, 2})->Args({70, 1})->Args({50, 1})
-    ->Unit(benchmark::kMillisecond)->MinTime(2.0);
+    ->Unit(benchmark::kMillisecond)->MinTime(3.0)->Repetitions(3)->ReportAggregatesOnly(true);
 
 // Front position and pressure against a tight-tolerance run, for several tolerances.
 int tolerance_sweep() {
