@@ -10,13 +10,21 @@ namespace {
 
 bool finite(Vec2f p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
-Status validate(const AssetData& d) {
+}  // namespace
+
+Status validate_asset_data(const AssetData& d) {
   const auto bad = [](std::string what) { return Status(StatusCode::corrupt_data, std::move(what)); };
   if (d.frames.empty()) return bad("asset has no frames");
   if (!(d.meta.frame_interval > 0) || !std::isfinite(d.meta.frame_interval))
     return bad("metadata.frame_interval must be a positive number");
   if (!(d.meta.particle_spacing >= 0) || !std::isfinite(d.meta.particle_spacing))
     return bad("metadata.particle_spacing must be a finite number >= 0");
+  if (d.meta.loop_end < d.meta.loop_start)
+    return bad("metadata.loop_end (" + std::to_string(d.meta.loop_end) + ") is before loop_start (" +
+               std::to_string(d.meta.loop_start) + ")");
+  if (!finite(d.meta.domain_min) || !finite(d.meta.domain_max) ||
+      d.meta.domain_min.x > d.meta.domain_max.x || d.meta.domain_min.y > d.meta.domain_max.y)
+    return bad("metadata.domain_min must be finite and not above domain_max");
   for (Vec2f p : d.ground_profile)
     if (!finite(p)) return bad("ground profile has a non-finite point");
   for (size_t i = 0; i < d.frames.size(); ++i) {
@@ -31,8 +39,6 @@ Status validate(const AssetData& d) {
   return {};
 }
 
-}  // namespace
-
 Asset::Asset(AssetData data) : data_(std::move(data)) {
   for (const AssetFrame& f : data_.frames) {
     max_outline_ = std::max(max_outline_, f.outline.size());
@@ -41,7 +47,7 @@ Asset::Asset(AssetData data) : data_(std::move(data)) {
 }
 
 Result<std::shared_ptr<const Asset>> Asset::from_data(AssetData data) {
-  if (Status s = validate(data); !s.ok()) return s;
+  if (Status s = validate_asset_data(data); !s.ok()) return s;
   try {
     return std::shared_ptr<const Asset>(new Asset(std::move(data)));
   } catch (const std::bad_alloc&) {

@@ -11,8 +11,8 @@ namespace {
 
 Status check_encodable(const AssetData& data) {
   // One definition of "valid": the same check the loader applies to what it read.
-  Result<std::shared_ptr<const Asset>> valid = Asset::from_data(data);
-  if (!valid) return Status(StatusCode::invalid_argument, valid.status().message());
+  if (Status valid = validate_asset_data(data); !valid.ok())
+    return Status(StatusCode::invalid_argument, valid.message());
   const uint64_t kU32 = UINT32_MAX;
   if (data.ground_profile.size() > kU32)
     return Status(StatusCode::invalid_argument, "ground profile has too many points");

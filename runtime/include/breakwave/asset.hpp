@@ -5,6 +5,7 @@
 // share read-only on any threads.
 #pragma once
 
+#include <cassert>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -80,6 +81,7 @@ class Asset {
   std::span<const Vec2f> ground_profile() const { return data_.ground_profile; }
   size_t frame_count() const { return data_.frames.size(); }
   FrameView frame(size_t i) const {
+    assert(i < data_.frames.size());
     const AssetFrame& f = data_.frames[i];
     return {f.outline, f.splash};
   }
@@ -94,6 +96,10 @@ class Asset {
   size_t max_outline_ = 0;
   size_t max_splash_ = 0;
 };
+
+// Checks the in-memory form: frames present, a positive frame interval, finite values,
+// loop_start <= loop_end, domain_min <= domain_max. Asset::from_data and the writer use it.
+Status validate_asset_data(const AssetData& data);
 
 // Serialises `data` as .bwave version 1. Identical input gives identical bytes.
 Result<std::vector<std::byte>> encode_asset(const AssetData& data);
