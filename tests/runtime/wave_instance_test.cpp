@@ -167,6 +167,12 @@ TEST(WaveInstance, ParallelAndJobBuildsMatchTheSerialBuild) {
   ASSERT_TRUE(w->build(View{}, serial).ok());
   ASSERT_TRUE(w->build_parallel(View{}, parallel, 3).ok());
   EXPECT_EQ(geometry_hash(serial), geometry_hash(parallel));
+  for (const FrameGeometry* g : {&serial, &parallel}) {  // phase times are filled (no speed check)
+    const FrameStats& st = g->stats;
+    for (double ms : {st.advance_ms, st.tiling_ms, st.smoothing_ms, st.normals_ms, st.spray_ms})
+      EXPECT_TRUE(std::isfinite(ms) && ms >= 0);
+    EXPECT_GT(st.tiling_ms + st.smoothing_ms + st.normals_ms + st.spray_ms, 0.0);
+  }
   // The job interface, stages split into uneven ranges and run out of order within a stage.
   Result<BuildPlan> plan = w->begin_build(View{}, jobs);
   ASSERT_TRUE(plan.ok());

@@ -33,7 +33,8 @@ struct View {
 };
 
 struct SmoothingSettings {
-  float weight = 0.5f;    // second pass (sec. 3.3): p += weight * (mean of neighbours on adjacent lines - p)
+  float weight = 0.5f;    // second pass (sec. 3.3): p += weight * (mean of the nearest tiling
+                          //   neighbours on the adjacent lines - p), the part across the outline only
   uint32_t passes = 1;    // 0 .. 16
 };
 
