@@ -1,18 +1,20 @@
 // Outline extraction (the seed paper's section 3.1): the top of the water body of one frame.
 //
 // The fluid particles are projected onto a grid at the particle-lattice resolution, each
-// particle marking its four surrounding grid points (and adding bilinear weights to them,
-// a splatted density). The water body connected to the bulk (the largest 8-connected
-// component of marked points) is kept, detached spray left out. Its border is followed
-// counter-clockwise, and only the top part is kept: the longest run of the border that
-// touches no wall/dummy particle, from the paddle end to the shore end, as an open
-// polyline that may overturn (several y for one x). Then the first smoothing pass
-// (section 3.3, Taubin lambda/mu, endpoints pinned).
+// particle marking its four surrounding grid points. The water body connected to the bulk
+// (the largest 8-connected component of inside points) is kept, detached spray left out.
+// Its border is followed counter-clockwise, and only the top part is kept: the longest
+// run of the border that touches no wall/dummy particle, from the paddle end to the shore
+// end, as an open polyline that may overturn (several y for one x). Then the first
+// smoothing pass (section 3.3, Taubin lambda/mu, endpoints pinned).
 //
-// With `refine` on, the border is the iso-line of the splatted density (marching squares:
-// each border vertex slides along its grid edge to where the bilinear density crosses
-// `iso`), instead of the marked grid points themselves; this reduces frame-to-frame
-// jitter (measured in tests/pipeline/jitter_report.cpp).
+// With `refine` off (the paper), the inside points are the marked ones and the border
+// vertices are grid points. With `refine` on (the default), each particle also spreads a
+// density onto the grid (bilinear on its four points, or a quadratic B-spline on nine);
+// the inside points are those with density >= iso, and each border vertex slides along
+// its grid edge to where the density crosses iso (marching squares). This cuts the
+// frame-to-frame jitter by about half on MPS frames, the quadratic kernel most
+// (tests/pipeline/jitter_test.cpp, docs/performance.md).
 #pragma once
 
 #include <cstdint>
@@ -35,7 +37,7 @@ struct OutlineSettings {
   float cell_scale = 1.0f;   // grid spacing as a multiple of l0 (the paper: 1)
   bool refine = true;        // sub-cell border from the splatted density (see above)
   float iso = 0.5f;          // refined border: density level, fraction of a full lattice cell
-  OutlineSplat splat = OutlineSplat::bilinear;  // refined border: density kernel
+  OutlineSplat splat = OutlineSplat::quadratic;  // refined border: density kernel (see jitter_test)
   TaubinSettings smoothing;  // iterations = 0 switches smoothing off
   // Largest grid (points) a frame may need; a frame whose fluid spans more is refused
   // (a blown-up simulation), rather than allocating without bound.
