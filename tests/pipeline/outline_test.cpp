@@ -145,6 +145,28 @@ TEST_P(OutlineModes, OverturningLip) {
   EXPECT_GT(out.back().x, 2.5 - 3 * kL0);
 }
 
+// A jet two particles thick rising from the crest at any angle stays part of the body, and
+// the outline reaches its tip.
+TEST_P(OutlineModes, ThinJetStaysAttached) {
+  for (double degrees : {30.0, 50.0, 70.0, 85.0}) {
+    ParticleFrame f = empty_frame();
+    fill_fluid(f, 0, 1, 0, 0.2, [](double, double) { return true; });
+    flume_walls(f, 1 + kL0, 0.6);
+    const double a = degrees * M_PI / 180, c = std::cos(a), s = std::sin(a);
+    for (int k = -1; k <= 15; ++k)
+      for (int w = 0; w < 2; ++w)
+        testing::add_particle(f, ParticleType::fluid, 0.5 + kL0 * (k * c - w * s), 0.2 + kL0 * (k * s + w * c));
+    const double tip_x = 0.5 + 15 * kL0 * c, tip_y = 0.2 + 15 * kL0 * s;
+    OutlineExtractor ex(settings());
+    std::vector<Vec2f> out;
+    ASSERT_TRUE(ex.extract(f, out).ok());
+    EXPECT_EQ(ex.last_stats().components, 1) << degrees << " degrees";
+    double nearest = INFINITY;
+    for (const Vec2f& p : out) nearest = std::min(nearest, std::hypot(p.x - tip_x, p.y - tip_y));
+    EXPECT_LT(nearest, kL0) << degrees << " degrees";
+  }
+}
+
 // A detached blob of spray above the water is left out of the outline.
 TEST_P(OutlineModes, DetachedBlobLeftOut) {
   ParticleFrame f = empty_frame();
