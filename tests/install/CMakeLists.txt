@@ -3,7 +3,7 @@ set(consumer_projects ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 if(EXISTS ${PROJECT_SOURCE_DIR}/engine/examples/CMakeLists.txt AND TARGET breakwave_engine)
   list(APPEND consumer_projects ${PROJECT_SOURCE_DIR}/engine/examples)
 endif()
-string(REPLACE ";" "\\;" consumer_projects_arg "${consumer_projects}")
+string(REPLACE ";" "|" consumer_projects_arg "${consumer_projects}")  # "|": survives -D
 add_test(NAME install.find_package_consumer COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
   "-DPROJECTS=${consumer_projects_arg}"

@@ -6,6 +6,7 @@ execute_process(COMMAND ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${WORK}
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
 endif()
+string(REPLACE "|" ";" PROJECTS "${PROJECTS}")
 foreach(project_dir ${PROJECTS})
   get_filename_component(name ${project_dir} NAME)
   execute_process(COMMAND ${CMAKE_COMMAND} -S ${project_dir} -B ${WORK}/${name} -G Ninja
