@@ -28,6 +28,38 @@ void WaveInstance::Impl::stage_positions(uint32_t begin, uint32_t end) {
       x[i] = p[i].x;
       y[i] = p[i].y;
     }
+    // No neighbours until the tiling of an adjacent strip links them.
+    std::fill(prev_of.data() + vbase[b], prev_of.data() + vbase[b + 1], kNoVertex);
+    std::fill(next_of.data() + vbase[b], next_of.data() + vbase[b + 1], kNoVertex);
+  }
+}
+
+// Links every vertex of strip s's two lines to its nearest tiling neighbour on the other line.
+// The tiling edges form a monotone staircase (both ends non-decreasing) that visits every
+// vertex of both outlines, so the edges of one vertex are one consecutive run.
+void WaveInstance::Impl::link_nearest(uint32_t s) {
+  const uint32_t b = strip_first[s];
+  const std::span<const Vec2f> a = line_outline(b), c = line_outline(b + 1);
+  const uint32_t base_a = vbase[b], base_c = vbase[b + 1];
+  const CrossEdge* first = edges.data() + edge_base[s];
+  const CrossEdge* end = edges.data() + edge_base[s + 1];
+  const auto d2 = [](Vec2f p, Vec2f q) { return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y); };
+  for (const CrossEdge* e = first; e < end;) {  // runs of equal a: a's nearest on line b + 1
+    const uint32_t v = e->a;
+    uint32_t best = e->b;
+    float best_d = d2(a[v], c[best]);
+    for (++e; e < end && e->a == v; ++e)
+      if (const float d = d2(a[v], c[e->b]); d < best_d) best_d = d, best = e->b;
+    next_of[base_a + v] = base_c + best;
+  }
+  // Runs of equal b: the edges are sorted by b as well (monotone staircase).
+  for (const CrossEdge* e = first; e < end;) {
+    const uint32_t v = e->b;
+    uint32_t best = e->a;
+    float best_d = d2(c[v], a[best]);
+    for (++e; e < end && e->b == v; ++e)
+      if (const float d = d2(c[v], a[e->a]); d < best_d) best_d = d, best = e->a;
+    prev_of[base_c + v] = base_a + best;
   }
 }
 
@@ -63,12 +95,16 @@ void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker:
       const uint32_t* from = out.indices.data() + size_t(3) * tri_base[c.strip];
       for (uint32_t i = 0, n = 3 * (tri_base[s + 1] - tri_base[s]); i < n; ++i) tri[i] = from[i] + delta;
       std::copy(edges.data() + edge_base[c.strip], edges.data() + edge_base[c.strip + 1], edge);
+      const uint32_t cb = strip_first[c.strip], na = vbase[b + 1] - vbase[b], nb = vbase[b + 2] - vbase[b + 1];
+      for (uint32_t i = 0; i < na; ++i) next_of[vbase[b] + i] = next_of[vbase[cb] + i] + delta;
+      for (uint32_t i = 0; i < nb; ++i) prev_of[vbase[b + 1] + i] = prev_of[vbase[cb + 1] + i] + delta;
       continue;
     }
     if (fa == fb && !outline(fa).empty())
       tile_same_frame(uint32_t(outline(fa).size()), vbase[b], vbase[b + 1], tri, edge);
     else
       tile_strip(outline(fa), outline(fb), vbase[b], vbase[b + 1], options, w.tiling, tri, edge);
+    link_nearest(s);
     c = {build_number, fa, fb, s};
   }
 }

@@ -125,6 +125,8 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     m.edge_base.resize(n + 1);
     m.edges.resize(n > 1 ? (n - 1) * 2 * m.max_vertices : 0);
     for (auto* v : {&m.px, &m.py, &m.qx, &m.qy}) v->resize(V);
+    m.prev_of.resize(V);
+    m.next_of.resize(V);
     m.sprite_count.resize(n);
     m.sprite_base.resize(n);
     m.last_frame.assign(n, 0);

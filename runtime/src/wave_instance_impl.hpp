@@ -71,6 +71,10 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> tri_base, edge_base;
   std::vector<CrossEdge> edges;
   std::vector<float> px, py, qx, qy;   // positions, double-buffered across smoothing passes
+  // Each vertex's nearest tiling neighbour on the previous / next built line (global vertex
+  // index, kNoVertex: none), found once per build from the unsmoothed outlines.
+  static constexpr uint32_t kNoVertex = UINT32_MAX;
+  std::vector<uint32_t> prev_of, next_of;
   std::vector<uint32_t> sprite_count, sprite_base;
   std::vector<uint32_t> last_frame;    // per line: the frame spray last saw (wrap detection)
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
@@ -91,12 +95,13 @@ struct WaveInstance::Impl {
 
   void stage_positions(uint32_t begin, uint32_t end);
   void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
+  void link_nearest(uint32_t strip);
   void stage_smoothing(uint32_t pass, uint32_t begin, uint32_t end, BuildWorker::Impl& w);
   void stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
   void stage_spray_update(uint32_t begin, uint32_t end);
   void stage_spray_plan(FrameGeometry& out);
   void stage_spray_emit(uint32_t begin, uint32_t end, FrameGeometry& out);
-  // Sums the tiling neighbours of built line b's vertices from positions (sx, sy).
+  // The nearest tiling neighbours of built line b's vertices, read from positions (sx, sy).
   void gather_neighbours(uint32_t b, const float* sx, const float* sy, BuildWorker::Impl& w) const;
 };
 
