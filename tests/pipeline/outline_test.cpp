@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "synthetic.hpp"
 
@@ -244,6 +245,42 @@ TEST(Outline, BadInputIsAClearError) {
   s = ex.extract(huge, out);
   EXPECT_EQ(s.code(), StatusCode::invalid_argument);
   EXPECT_NE(s.message().find("max_grid_points"), std::string::npos) << s.message();
+}
+
+// Random particle soups (any types, clumps and gaps) give an outline inside the fluid's box
+// (plus the half-cell the border sits outside the particles), never a crash.
+TEST(Outline, RandomFramesStayInBounds) {
+  std::mt19937 rng(1234);
+  for (int trial = 0; trial < 200; ++trial) {
+    ParticleFrame f = empty_frame();
+    std::uniform_real_distribution<float> pos(0.0f, 0.5f);
+    std::uniform_int_distribution<int> type(0, 2), count(0, 400);
+    const int n = count(rng);
+    float lo_x = INFINITY, hi_x = -INFINITY, lo_y = INFINITY, hi_y = -INFINITY;
+    for (int k = 0; k < n; ++k) {
+      const auto t = static_cast<ParticleType>(type(rng));
+      const float x = pos(rng), y = pos(rng) * (trial % 2 ? 1.0f : 0.2f);
+      testing::add_particle(f, t, x, y);
+      if (t == ParticleType::fluid) {
+        lo_x = std::min(lo_x, x), hi_x = std::max(hi_x, x);
+        lo_y = std::min(lo_y, y), hi_y = std::max(hi_y, y);
+      }
+    }
+    for (bool refine : {false, true}) {
+      OutlineSettings s;
+      s.refine = refine;
+      OutlineExtractor ex(s);
+      std::vector<Vec2f> out;
+      ASSERT_TRUE(ex.extract(f, out).ok());
+      for (const Vec2f& p : out) {
+        ASSERT_TRUE(std::isfinite(p.x) && std::isfinite(p.y));
+        ASSERT_GE(p.x, lo_x - 1.5 * kL0);
+        ASSERT_LE(p.x, hi_x + 1.5 * kL0);
+        ASSERT_GE(p.y, lo_y - 1.5 * kL0);
+        ASSERT_LE(p.y, hi_y + 1.5 * kL0);
+      }
+    }
+  }
 }
 
 // The smoothing pass must not shrink the wave: a sinusoidal surface keeps its amplitude.
