@@ -116,6 +116,12 @@ TEST(AssetBuilder, RefusesBadSegments) {
   auto u = build_asset(unsorted, sample_loop(2, 8), {}, {});
   EXPECT_NE(u.status().message().find("frame 3"), std::string::npos) << u.status().message();
 
+  AssetMetadata upside_down;
+  upside_down.domain_min = {1, 1};
+  upside_down.domain_max = {0, 0};
+  auto d = build_asset(rec, sample_loop(2, 8), {}, upside_down);
+  EXPECT_NE(d.status().message().find("domain_min"), std::string::npos) << d.status().message();
+
   const std::vector<Vec2f> bad_ground{{0, 0}, {NAN, 1}};
   auto g = build_asset(rec, sample_loop(2, 8), bad_ground, {});
   EXPECT_NE(g.status().message().find("ground profile point 1"), std::string::npos) << g.status().message();

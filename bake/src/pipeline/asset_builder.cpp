@@ -44,6 +44,8 @@ Result<AssetData> build_asset(const Recording& recording, const LoopResult& loop
         return bad("frame " + std::to_string(f) + ": splash ids are not strictly increasing");
     data.frames.push_back({in.outline, in.splash});
   }
+  // What the runtime would refuse on loading is refused here, before anything is written.
+  if (Status s = validate_asset_data(data); !s.ok()) return bad(s.message());
   return data;
 }
 

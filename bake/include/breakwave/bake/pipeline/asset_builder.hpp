@@ -17,8 +17,9 @@ namespace breakwave::bake {
 // loop_start/end and the seam and motion errors from `recording` and `loop`, and copies
 // frames loop.start .. loop.end-1 (outline and splash candidates) in order.
 // Fails with invalid_argument when the loop does not lie inside the recording, a frame of
-// the segment has an empty outline or unsorted splash ids, or the ground profile is not
-// finite; the message names the frame.
+// the segment has an empty outline or unsorted splash ids, the ground profile is not
+// finite, or the result fails breakwave::validate_asset_data (e.g. domain_min above
+// domain_max); the message names the frame or field.
 Result<AssetData> build_asset(const Recording& recording, const LoopResult& loop,
                               std::span<const Vec2f> ground_profile, AssetMetadata meta);
 
