@@ -4,7 +4,8 @@
 // particles, Poisson iterations per step.
 //   bench_mps [--benchmark_filter=...]            step timings
 //   bench_mps --tolerance-sweep                   front and pressure error against the
-//                                                 Poisson tolerance (dam break to T = 2.5)
+//                                                 Poisson tolerance (dam break to T = 2.5,
+//                                                 against a run at tolerance 1e-9)
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -86,7 +87,10 @@ int tolerance_sweep() {
     const int samples = 25;
     int next = 1;
     while (s->time() < t_end) {
-      if (!s->step().ok()) return false;
+      if (const breakwave::Status st = s->step(); !st.ok()) {
+        std::fprintf(stderr, "tolerance %g: %s\n", tol, st.message().c_str());
+        return false;
+      }
       it += s->last_step().poisson_iterations;
       if (s->time() >= t_end * next / samples) {
         const auto& p = s->particles();
@@ -107,10 +111,14 @@ int tolerance_sweep() {
   };
   std::vector<double> f_ref, p_ref;
   double sec = 0.0, it = 0.0;
-  if (!run(1e-10, f_ref, p_ref, sec, it)) return 1;
+  const double reference_tolerance = 1e-9;  // near the round-off floor of the residual
+  if (!run(reference_tolerance, f_ref, p_ref, sec, it)) {
+    std::fprintf(stderr, "reference run failed\n");
+    return 1;
+  }
   std::printf("tolerance  front |dZ| mean  mean-pressure rel. error  Poisson it/step  run s\n");
-  std::printf("%9.0e  %14s  %24s  %15.1f  %5.1f (reference)\n", 1e-10, "-", "-", it, sec);
-  for (double tol : {1e-8, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2}) {
+  std::printf("%9.0e  %14s  %24s  %15.1f  %5.1f (reference)\n", reference_tolerance, "-", "-", it, sec);
+  for (double tol : {1e-7, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2}) {
     std::vector<double> f, p;
     if (!run(tol, f, p, sec, it)) {
       std::printf("%9.0e  failed\n", tol);
