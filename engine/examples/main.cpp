@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     const auto view = breakwave::engine::make_view(camera, static_cast<float>(w) / static_cast<float>(h));
     if (auto s = wave.value()->build(view, geometry); !s.ok())
       return std::fprintf(stderr, "%s\n", s.message().c_str()), 1;
-    renderer.value()->upload(geometry);
+    renderer.value()->upload(geometry, camera.eye());  // nearest-first: less overdraw
     renderer.value()->draw(camera);
     renderer.value()->present(w, h);
     window.value()->swap();

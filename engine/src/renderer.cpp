@@ -83,6 +83,7 @@ struct Renderer::Impl {
   uint32_t water_index_count = 0, sprite_count = 0, ground_index_count = 0;
   detail::RenderTarget scene;   // ground + sky, then the water and spray on top
   detail::RenderTarget behind;  // copy of the scene before the water, read by refraction
+  std::vector<uint32_t> reversed_indices;  // nearest-first order; grows once, reused
 
   ~Impl() {
     for (GLuint p : {water.id, ground.id, sky.id, spray.id, line.id})
@@ -229,15 +230,38 @@ Status Renderer::resize(int width, int height) {
   return Status::Ok();
 }
 
-void Renderer::upload(const FrameGeometry& geometry) {
+void Renderer::upload(const FrameGeometry& geometry) { upload_surface(geometry, nullptr); }
+
+void Renderer::upload(const FrameGeometry& geometry, const glm::vec3& eye) { upload_surface(geometry, &eye); }
+
+void Renderer::upload_surface(const FrameGeometry& geometry, const glm::vec3* eye) {
   const auto start = Clock::now();
   Impl& m = *impl_;
+  const std::vector<uint32_t>& idx = geometry.indices;
+  const std::vector<SurfaceVertex>& vtx = geometry.vertices;
+  bool reverse = false;
+  if (eye && idx.size() >= 6) {
+    auto distance2 = [&](uint32_t i) {
+      if (i >= vtx.size()) return 0.0f;  // a bad index: keep the order, draw as given
+      const glm::vec3 d = glm::vec3(vtx[i].px, vtx[i].py, vtx[i].pz) - *eye;
+      return glm::dot(d, d);
+    };
+    reverse = distance2(idx.back()) < distance2(idx.front());
+  }
+  const uint32_t* indices = idx.data();
+  if (reverse) {
+    m.reversed_indices.resize(idx.size());
+    const size_t triangles = idx.size() / 3;
+    for (size_t t = 0; t < triangles; ++t)  // whole triangles, so the winding is kept
+      for (size_t c = 0; c < 3; ++c) m.reversed_indices[t * 3 + c] = idx[(triangles - 1 - t) * 3 + c];
+    indices = m.reversed_indices.data();
+  }
   // The element buffer is VAO state, so bind the VAO before touching it.
   glBindVertexArray(m.water_vao);
-  m.water_vertices->upload(geometry.vertices.data(), geometry.vertices.size() * sizeof(SurfaceVertex));
-  m.water_indices->upload(geometry.indices.data(), geometry.indices.size() * sizeof(uint32_t));
+  m.water_vertices->upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex));
+  m.water_indices->upload(indices, (idx.size() / 3 * 3) * sizeof(uint32_t));
   glBindVertexArray(0);
-  m.water_index_count = static_cast<uint32_t>(geometry.indices.size());
+  m.water_index_count = static_cast<uint32_t>(idx.size() / 3 * 3);
   m.sprite_count = static_cast<uint32_t>(geometry.sprites.size());
   if (settings_.spray && m.sprite_count > 0)
     m.spray_buffer->upload(geometry.sprites.data(), geometry.sprites.size() * sizeof(SpraySprite));

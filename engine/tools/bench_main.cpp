@@ -213,7 +213,7 @@ int main(int argc, char** argv) {
     const double build_ms = ms_since(t);
     engine::RenderTimings rt;
     if (renderer) {
-      renderer->upload(geometry);
+      renderer->upload(geometry, camera.eye());
       renderer->draw(camera);
       renderer->finish();
       rt = renderer->timings();

@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "breakwave-play: build: %s\n", s.message().c_str());
       return 1;
     }
-    renderer.upload(geometry);
+    renderer.upload(geometry, camera.eye());
     renderer.draw(camera);
     const bool last = max_frames > 0 && frame + 1 >= max_frames;
     if (st.screenshot || (last && !screenshot_path.empty())) {

@@ -82,6 +82,22 @@ TEST(EngineImage, SprayDrawsOverTheCrest) {
   EXPECT_EQ(darker, 0);
 }
 
+TEST(EngineImage, NearestFirstUploadDrawsTheSamePicture) {
+  // The camera looks from +z, the synthetic grid runs along +z: the eye-aware upload
+  // reverses the triangles, and the depth test must give the same picture.
+  RenderFixture f(test_settings());
+  ASSERT_TRUE(f.error.empty()) << f.error;
+  Image as_given, nearest_first;
+  ASSERT_TRUE(f.render(0.8, as_given).ok());
+  f.renderer->upload(f.geometry, f.camera.eye());
+  f.renderer->draw(f.camera);
+  ASSERT_TRUE(f.renderer->read_pixels(nearest_first).ok());
+  Result<ImageComparison> cmp = compare_images(as_given, nearest_first, 2);
+  ASSERT_TRUE(cmp.ok());
+  EXPECT_LT(cmp->fraction_over, 0.001) << "largest difference " << cmp->max_difference;
+  EXPECT_NE(as_given.rgba.size(), 0u);
+}
+
 TEST(EngineImage, RenderingIsDeterministic) {
   RenderFixture f(test_settings());
   ASSERT_TRUE(f.error.empty()) << f.error;

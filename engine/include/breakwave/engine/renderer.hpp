@@ -77,6 +77,13 @@ class Renderer {
   const RendererSettings& settings() const { return settings_; }
 
   void upload(const FrameGeometry& geometry);
+  // The same, drawing the surface nearest-first as seen from `eye`: when the mesh's last
+  // triangle is nearer the eye than its first (a runtime emits line pairs in z order), the
+  // triangle order is reversed on upload, so the depth test rejects hidden water before
+  // it is shaded. The picture is the same; measured here (llvmpipe, 101k triangles,
+  // 1280x720) it saved about 1 ms of a 22 ms rasterisation, near the noise. Costs one copy
+  // of the indices (into a buffer kept between frames).
+  void upload(const FrameGeometry& geometry, const glm::vec3& eye);
   void draw(const OrbitCamera& camera);
   // Waits for the GPU and records finish_ms; call after draw() when timing.
   void finish();
@@ -89,6 +96,7 @@ class Renderer {
 
  private:
   Renderer();
+  void upload_surface(const FrameGeometry& geometry, const glm::vec3* eye);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   RendererSettings settings_;
