@@ -24,8 +24,14 @@ using namespace breakwave::bake;
 
 namespace {
 
+std::string number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);  // std::to_string would print 1e-9 as 0.000000
+  return buf;
+}
+
 std::unique_ptr<mps::Solver> dambreak(double l0, std::vector<std::string> overrides = {}) {
-  overrides.push_back("physics.l0=" + std::to_string(l0));
+  overrides.push_back("physics.l0=" + number(l0));
   auto scene = load_scene(std::string(BREAKWAVE_SOURCE_DIR) + "/data/scenes/dambreak.toml", overrides);
   if (!scene.ok()) return nullptr;
   auto solver = make_solver(scene.value());
@@ -81,7 +87,8 @@ BENCHMARK(BM_DamBreakStep)->Args({200, 1})->Args({140, 1})->Args({100, 1})->Args
 int tolerance_sweep() {
   const double a = 0.25, g = 9.81, t_end = 2.5 / std::sqrt(2.0 * g / a);
   auto run = [&](double tol, std::vector<double>& front, std::vector<double>& p_sum, double& seconds, double& it) {
-    auto s = dambreak(0.01, {"solver.tolerance=" + std::to_string(tol)});
+    auto s = dambreak(0.01, {"solver.tolerance=" + number(tol)});
+    if (!s) return false;
     const auto t0 = std::chrono::steady_clock::now();
     it = 0.0;
     const int samples = 25;
