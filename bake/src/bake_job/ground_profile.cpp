@@ -1,5 +1,6 @@
 // The static ground of a scene as one polyline (bake_job.hpp): bed, slopes, grounded boxes.
 #include <algorithm>
+#include <cmath>
 
 #include "breakwave/bake/bake_job.hpp"
 
@@ -39,13 +40,19 @@ std::vector<Vec2f> scene_ground_profile(const Scene& scene) {
   std::sort(xs.begin(), xs.end());
   xs.erase(std::unique(xs.begin(), xs.end()), xs.end());
   // Between breakpoints the height is linear, so the profile is exact at the breakpoints,
-  // taking the limits from the left and the right where a box or slope end jumps.
-  const double eps = 1e-7 * std::max(width, 1.0);
+  // taking the limits from the left and the right where a box or slope end jumps: each
+  // limit extrapolates two samples inside the neighbouring piece back to the breakpoint.
+  double gap = width;
+  for (size_t i = 1; i < xs.size(); ++i) gap = std::min(gap, xs[i] - xs[i - 1]);
+  const double eps = 0.25 * gap;
+  auto limit = [&](double x, double side) {
+    return 2.0 * ground_height(scene, x + side * eps) - ground_height(scene, x + side * 2.0 * eps);
+  };
   std::vector<Vec2f> out;
   for (size_t i = 0; i < xs.size(); ++i) {
     const double x = xs[i];
-    const double left = i == 0 ? ground_height(scene, x) : ground_height(scene, x - eps);
-    const double right = i + 1 == xs.size() ? ground_height(scene, x) : ground_height(scene, x + eps);
+    const double left = i == 0 ? limit(x, +1.0) : limit(x, -1.0);
+    const double right = i + 1 == xs.size() ? left : limit(x, +1.0);
     out.push_back({float(x), float(left)});
     if (std::abs(right - left) > 1e-6) out.push_back({float(x), float(right)});
   }

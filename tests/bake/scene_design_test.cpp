@@ -1,0 +1,119 @@
+// The shipped beach scene: its wave breaks as a plunger by the design rules in its comments
+// (linear piston-wavemaker theory, Iribarren number), at about the paper's resolution, and
+// the presets are a factor of about 4 in particle count apart.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "breakwave/bake/bake_job.hpp"
+
+namespace breakwave::bake {
+namespace {
+
+const std::string kScenes = std::string(BREAKWAVE_SOURCE_DIR) + "/data/scenes/";
+constexpr double kG = 9.81;
+
+// Solves the linear dispersion relation omega^2 = g k tanh(k h) for k (Newton).
+double wavenumber(double omega, double h) {
+  double k = omega * omega / kG;  // deep-water start
+  for (int i = 0; i < 50; ++i) {
+    const double t = std::tanh(k * h);
+    const double f = kG * k * t - omega * omega;
+    const double df = kG * t + kG * k * h * (1 - t * t);
+    k -= f / df;
+  }
+  return k;
+}
+
+struct Counts {
+  size_t total = 0, fluid = 0;
+};
+Counts count_particles(const std::string& file, Preset preset) {
+  auto scene = load_baked_scene(kScenes + file, preset, {});
+  EXPECT_TRUE(scene.ok()) << scene.status().message();
+  if (!scene.ok()) return {};
+  auto built = build_particles(scene.value());
+  EXPECT_TRUE(built.ok()) << built.status().message();
+  if (!built.ok()) return {};
+  const auto& p = built.value().particles;
+  return {p.size(), p.count(mps::ParticleType::fluid)};
+}
+
+TEST(BeachScene, WaveShouldPlungeOnTheSlope) {
+  auto loaded = load_scene(kScenes + "beach.toml");
+  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+  const Scene& s = loaded.value();
+  ASSERT_TRUE(s.wavemaker.has_value());
+  ASSERT_EQ(s.fluid.size(), 1u);
+  ASSERT_FALSE(s.slopes.empty());
+  const double h = s.fluid[0].y_max;
+  const double period = s.wavemaker->motion.period, stroke = s.wavemaker->motion.stroke;
+  const double omega = 2 * std::numbers::pi / period;
+  const double kh = wavenumber(omega, h) * h;
+  // Piston wavemaker transfer function (Dean & Dalrymple, eq. 6.20).
+  const double height = stroke * 2 * (std::cosh(2 * kh) - 1) / (std::sinh(2 * kh) + 2 * kh);
+  const double l_deep = kG * period * period / (2 * std::numbers::pi);
+  // Slope of the segment under the still-water line, where the wave breaks.
+  const Slope& slope = s.slopes[0];
+  double tan_beta = 0;
+  for (size_t i = 1; i < slope.x.size(); ++i)
+    if (slope.y[i - 1] < h) tan_beta = (slope.y[i] - slope.y[i - 1]) / (slope.x[i] - slope.x[i - 1]);
+  const double iribarren = tan_beta / std::sqrt(height / l_deep);
+  EXPECT_GT(iribarren, 0.4) << "surging/collapsing is above 2, spilling below 0.4";
+  EXPECT_LT(iribarren, 2.0);
+  // Not yet breaking on the flat bed (H/h well under 0.78), so it breaks on the slope.
+  EXPECT_LT(height / h, 0.6);
+  EXPECT_GT(height / h, 0.15) << "too small a wave to reach H/h = 0.78 before the shore";
+  // Intermediate depth: the linear theory the numbers use holds.
+  EXPECT_GT(kh, 0.3);
+  EXPECT_LT(kh, 3.0);
+}
+
+TEST(BeachScene, ResolutionAboutThePapersAndPresetsAFactorFourApart) {
+  const Counts draft = count_particles("beach.toml", Preset::draft);
+  const Counts standard = count_particles("beach.toml", Preset::standard);
+  const Counts fine = count_particles("beach.toml", Preset::fine);
+  // The paper: 2903 particles, 1625 fluid.
+  EXPECT_NEAR(double(standard.total), 2903.0, 0.2 * 2903.0);
+  EXPECT_NEAR(double(standard.fluid), 1625.0, 0.2 * 1625.0);
+  const double up = double(fine.fluid) / double(standard.fluid);
+  const double down = double(standard.fluid) / double(draft.fluid);
+  EXPECT_GT(up, 3.5);
+  EXPECT_LT(up, 4.5);
+  EXPECT_GT(down, 3.0);
+  EXPECT_LT(down, 4.5);
+}
+
+TEST(BeachScene, GroundProfileFollowsBedAndSlope) {
+  auto loaded = load_scene(kScenes + "beach.toml");
+  ASSERT_TRUE(loaded.ok());
+  const Scene& s = loaded.value();
+  const std::vector<Vec2f> ground = scene_ground_profile(s);
+  ASSERT_GE(ground.size(), 2u);
+  EXPECT_FLOAT_EQ(ground.front().x, 0.0f);
+  EXPECT_FLOAT_EQ(ground.front().y, 0.0f);
+  EXPECT_FLOAT_EQ(ground.back().x, float(s.tank.width));
+  EXPECT_FLOAT_EQ(ground.back().y, float(s.slopes[0].y.back()));
+  for (size_t i = 1; i < ground.size(); ++i) EXPECT_GE(ground[i].x, ground[i - 1].x);
+}
+
+TEST(GroundProfile, GroundedBoxIsAStepWithVerticalFaces) {
+  Scene s;
+  s.tank.width = 3.0;
+  s.obstacles.push_back(Box{2.0, 3.0, 0.0, 0.5});
+  s.obstacles.push_back(Box{0.5, 0.8, 0.3, 0.4});  // floating: not ground
+  const std::vector<Vec2f> g = scene_ground_profile(s);
+  // Breakpoints 0, 0.5, 0.8 (flat: the floating box adds nothing above the bed), then the
+  // wharf's vertical face at x = 2 as two points, and its deck.
+  const std::vector<Vec2f> expected = {{0, 0}, {0.5f, 0}, {0.8f, 0}, {2, 0}, {2, 0.5f}, {3, 0.5f}};
+  ASSERT_EQ(g.size(), expected.size());
+  for (size_t i = 0; i < g.size(); ++i) {
+    EXPECT_FLOAT_EQ(g[i].x, expected[i].x) << i;
+    EXPECT_FLOAT_EQ(g[i].y, expected[i].y) << i;
+  }
+}
+
+}  // namespace
+}  // namespace breakwave::bake
