@@ -71,19 +71,42 @@ TEST(BeachScene, WaveShouldPlungeOnTheSlope) {
   EXPECT_LT(kh, 3.0);
 }
 
-TEST(BeachScene, ResolutionAboutThePapersAndPresetsAFactorFourApart) {
-  const Counts draft = count_particles("beach.toml", Preset::draft);
-  const Counts standard = count_particles("beach.toml", Preset::standard);
-  const Counts fine = count_particles("beach.toml", Preset::fine);
-  // The paper: 2903 particles, 1625 fluid.
-  EXPECT_NEAR(double(standard.total), 2903.0, 0.2 * 2903.0);
-  EXPECT_NEAR(double(standard.fluid), 1625.0, 0.2 * 1625.0);
+// Default counts within 20% of the paper's; presets a factor 3-4.5 apart in fluid count
+// (the draft's coarse lattice loses a little more at the slopes' edges).
+void expect_resolution(const std::string& file, double paper_total, double paper_fluid) {
+  const Counts draft = count_particles(file, Preset::draft);
+  const Counts standard = count_particles(file, Preset::standard);
+  const Counts fine = count_particles(file, Preset::fine);
+  EXPECT_NEAR(double(standard.total), paper_total, 0.2 * paper_total) << file;
+  EXPECT_NEAR(double(standard.fluid), paper_fluid, 0.2 * paper_fluid) << file;
   const double up = double(fine.fluid) / double(standard.fluid);
   const double down = double(standard.fluid) / double(draft.fluid);
-  EXPECT_GT(up, 3.5);
-  EXPECT_LT(up, 4.5);
-  EXPECT_GT(down, 3.0);
-  EXPECT_LT(down, 4.5);
+  EXPECT_GT(up, 3.5) << file;
+  EXPECT_LT(up, 4.5) << file;
+  EXPECT_GT(down, 3.0) << file;
+  EXPECT_LT(down, 4.5) << file;
+}
+
+TEST(BeachScene, ResolutionAboutThePapersAndPresetsAFactorFourApart) { expect_resolution("beach.toml", 2903, 1625); }
+TEST(WharfScene, ResolutionAboutThePapersAndPresetsAFactorFourApart) { expect_resolution("wharf.toml", 3993, 2651); }
+
+TEST(WharfScene, StandingWaveAtTheWallOvertopsTheDeck) {
+  auto loaded = load_scene(kScenes + "wharf.toml");
+  ASSERT_TRUE(loaded.ok()) << loaded.status().message();
+  const Scene& s = loaded.value();
+  ASSERT_TRUE(s.wavemaker.has_value());
+  ASSERT_EQ(s.obstacles.size(), 1u);
+  const double h = s.fluid[0].y_max;
+  const double period = s.wavemaker->motion.period, stroke = s.wavemaker->motion.stroke;
+  const double kh = wavenumber(2 * std::numbers::pi / period, h) * h;
+  const double height = stroke * 2 * (std::cosh(2 * kh) - 1) / (std::sinh(2 * kh) + 2 * kh);
+  const double freeboard = s.obstacles[0].y_max - h;
+  EXPECT_GT(freeboard, 0.0) << "the deck must stand above the still water";
+  // Crest of the standing wave at a reflecting wall: ~ H above still water (2H crest to trough).
+  EXPECT_GT(height, freeboard) << "the water would not reach the deck";
+  EXPECT_LT(height / h, 0.6) << "the wave would break before the wall";
+  // The wall faces the fluid: the block starts where the water ends.
+  EXPECT_DOUBLE_EQ(s.obstacles[0].x_min, s.fluid[0].x_max);
 }
 
 TEST(BeachScene, GroundProfileFollowsBedAndSlope) {
