@@ -27,7 +27,7 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 extern "C" void on_sigint(int) { g_interrupted.store(true, std::memory_order_relaxed); }
 
 struct BakeOptions {
-  std::string scene, out, preset = "default";
+  std::string scene, out, preset = "default", outline = "quadratic";
   std::vector<std::string> overrides;
   double min_periods = 2, max_periods = 4;
   int threads = 0;
@@ -121,6 +121,9 @@ int run_bake_command(const BakeOptions& o) {
   bake::BakeSettings settings;
   auto scene = bake::load_baked_scene(o.scene, preset.value(), o.overrides, &settings.bake_settings);
   if (!scene.ok()) return fail(scene.status().message());
+  // grid: the paper's border on grid points; bilinear/quadratic: sub-cell refinement.
+  settings.outline.refine = o.outline != "grid";
+  settings.outline.splat = o.outline == "bilinear" ? bake::OutlineSplat::bilinear : bake::OutlineSplat::quadratic;
   settings.loop.min_periods = o.min_periods;
   settings.loop.max_periods = o.max_periods;
 
@@ -158,6 +161,9 @@ void add_bake_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--min-periods", opts->min_periods, "Shortest loop segment, in wave periods")->check(CLI::PositiveNumber);
   cmd->add_option("--max-periods", opts->max_periods, "Longest loop segment, in wave periods (0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--outline", opts->outline,
+                  "Outline border: grid (the paper's, on grid points), bilinear or quadratic (sub-cell refined)")
+      ->check(CLI::IsMember({"grid", "bilinear", "quadratic"}));
   cmd->add_option("--threads", opts->threads, "OpenMP threads (0 = default)")->check(CLI::NonNegativeNumber);
   cmd->add_flag("--quiet", opts->quiet, "No progress output");
   cmd->callback([opts, &exit_code] { exit_code = run_bake_command(*opts); });

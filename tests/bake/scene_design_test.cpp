@@ -95,18 +95,22 @@ TEST(WharfScene, StandingWaveAtTheWallOvertopsTheDeck) {
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
   const Scene& s = loaded.value();
   ASSERT_TRUE(s.wavemaker.has_value());
-  ASSERT_EQ(s.obstacles.size(), 1u);
+  // The wharf is the obstacle standing on the bed (the other is the lid at the top).
+  const Box* wharf = nullptr;
+  for (const Box& b : s.obstacles)
+    if (b.y_min == 0.0) wharf = &b;
+  ASSERT_NE(wharf, nullptr);
   const double h = s.fluid[0].y_max;
   const double period = s.wavemaker->motion.period, stroke = s.wavemaker->motion.stroke;
   const double kh = wavenumber(2 * std::numbers::pi / period, h) * h;
   const double height = stroke * 2 * (std::cosh(2 * kh) - 1) / (std::sinh(2 * kh) + 2 * kh);
-  const double freeboard = s.obstacles[0].y_max - h;
+  const double freeboard = wharf->y_max - h;
   EXPECT_GT(freeboard, 0.0) << "the deck must stand above the still water";
   // Crest of the standing wave at a reflecting wall: ~ H above still water (2H crest to trough).
   EXPECT_GT(height, freeboard) << "the water would not reach the deck";
   EXPECT_LT(height / h, 0.6) << "the wave would break before the wall";
   // The wall faces the fluid: the block starts where the water ends.
-  EXPECT_DOUBLE_EQ(s.obstacles[0].x_min, s.fluid[0].x_max);
+  EXPECT_DOUBLE_EQ(wharf->x_min, s.fluid[0].x_max);
 }
 
 TEST(BeachScene, GroundProfileFollowsBedAndSlope) {
