@@ -210,6 +210,17 @@ Status Solver::solve_pressure(double dt) {
   // gamma rho / dt^2 a step of 1e-5 s turns density noise into 10^4 times the pressure).
   const double density_time = mixed ? std::max(dt, settings_.dt_max) : dt;
   std::vector<double>& b = ax_;  // scratch reuse: the explicit accelerations are spent
+  // Velocity seen by the divergence model. Wall particles carry a pressure equation but
+  // never move, so the pressure they get must also hold up their own weight, as if
+  // gravity had acted on them in the explicit step like on the fluid: u*_wall = u_wall +
+  // g dt. The outer dummy layers are the fixed support (u = wall velocity) and enter the
+  // divergence, so the source of a resting tank sits at the wall/dummy interface, one
+  // unit rho g / l0 per lattice column. Without it the wall columns, which conduct pressure
+  // in the Laplacian like fluid but carry no source, dilute the hydrostatic gradient
+  // (0.91 rho g in the 0.3 m tank: the fluid sinks and the tank goes unstable).
+  const double wall_gx = dt * settings_.gx, wall_gy = dt * settings_.gy;
+  auto star_vx = [&](std::size_t j) { return p.vx[j] + (p.type[j] == ParticleType::wall ? wall_gx : 0.0); };
+  auto star_vy = [&](std::size_t j) { return p.vy[j] + (p.type[j] == ParticleType::wall ? wall_gy : 0.0); };
 #pragma omp parallel for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
@@ -220,8 +231,11 @@ Status Solver::solve_pressure(double dt) {
       double div = 0.0;
       for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
         const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
-        if (p.type[j] == ParticleType::dummy) continue;
-        div += (p.vx[j] - p.vx[i]) * pair_gx_[u(k)] + (p.vy[j] - p.vy[i]) * pair_gy_[u(k)];
+        // A wall-dummy pair counts twice: the dummy row, which would hold the other half
+        // of the pair's divergence, has no equation (Gauss: the sum of the sources over
+        // all rows must stay the total flux rho g / l0 per column).
+        const double twice = p.type[j] == ParticleType::dummy ? 2.0 : 1.0;
+        div += twice * ((star_vx(j) - star_vx(i)) * pair_gx_[u(k)] + (star_vy(j) - star_vy(i)) * pair_gy_[u(k)]);
       }
       src -= rho / dt * kDim / n0 * div;
     }

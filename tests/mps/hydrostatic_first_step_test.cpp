@@ -1,0 +1,49 @@
+// The first step of the hydrostatic tank (data/scenes/hydrostatic.toml) from rest: the
+// projection must give the hydrostatic pressure rho g (H - y) and stop gravity. Before
+// the wall source fix (solver_step.cpp, solve_pressure) the wall columns diluted the
+// gradient to 0.91 rho g: pressure RMS 5 % of rho g H and the fluid sinking at 8 % of g dt.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "breakwave/bake/scene.hpp"
+
+using namespace breakwave::bake;
+
+namespace {
+
+TEST(MpsHydrostatic, FirstStepGivesHydrostaticPressureAndStopsGravity) {
+  auto scene = load_scene(std::string(BREAKWAVE_SOURCE_DIR) + "/data/scenes/hydrostatic.toml");
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  auto made = make_solver(scene.value());
+  ASSERT_TRUE(made.ok()) << made.status().message();
+  mps::Solver& solver = *made.value();
+  const mps::Particles& p = solver.particles();
+  const double l0 = solver.settings().l0, rho = solver.settings().rho, g = -solver.settings().gy;
+  double top = -1e30;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.type[i] == mps::ParticleType::fluid) top = std::max(top, p.y[i]);
+  const double depth = top + 0.5 * l0;
+
+  ASSERT_TRUE(solver.step().ok());
+  const double dt = solver.last_step().dt;
+  double err2 = 0.0, vy_sum = 0.0;
+  int count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    // Below the surface layers and away from the side walls: the bulk of the tank.
+    if (p.type[i] != mps::ParticleType::fluid || p.y[i] > depth - 3.0 * l0) continue;
+    const double e = p.p[i] - rho * g * (depth - p.y[i]);
+    err2 += e * e;
+    vy_sum += p.vy[i];
+    ++count;
+  }
+  ASSERT_GT(count, 1000);
+  const double rms = std::sqrt(err2 / count) / (rho * g * depth);
+  const double mean_vy = vy_sum / count;
+  std::printf("first step: pressure RMS %.2f %% of rho g H, mean vy %.3f g dt\n", 100.0 * rms, mean_vy / (g * dt));
+  EXPECT_LT(rms, 0.02);
+  EXPECT_LT(std::abs(mean_vy), 0.05 * g * dt);
+}
+
+}  // namespace
