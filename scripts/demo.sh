@@ -3,6 +3,8 @@
 # headless; writes out/beach.bwave, out/beach.png and out/bench.json, prints the summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# OpenMP threads that spin on a shared 2-core machine slow the solver up to 10x; wait passively.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 ./scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j"$(nproc)"

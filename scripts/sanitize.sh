@@ -4,6 +4,8 @@
 # errors in our own code.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+# OpenMP threads that spin on a shared 2-core machine slow the solver up to 10x; wait passively.
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
 ./scripts/install-deps.sh
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBREAKWAVE_SANITIZE=ON \
   -DBREAKWAVE_BUILD_ENGINE=OFF -DBREAKWAVE_BUILD_BENCHMARKS=OFF
