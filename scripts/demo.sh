@@ -5,9 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # OpenMP threads that spin on a shared 2-core machine slow the solver up to 10x; wait passively.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
-./scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+./scripts/build.sh
 mkdir -p out
 ./build/bake/breakwave-bake bake data/scenes/beach.toml -o out/beach.bwave
 ./build/bake/breakwave-bake info out/beach.bwave

@@ -4,7 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 # OpenMP threads that spin on a shared 2-core machine slow the solver up to 10x; wait passively.
 export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
-./scripts/install-deps.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
+./scripts/build.sh
 ctest --test-dir build --output-on-failure -j"$(nproc)"
