@@ -19,6 +19,7 @@
 #include "breakwave/engine/camera.hpp"
 #include "breakwave/engine/context.hpp"
 #include "breakwave/engine/renderer.hpp"
+#include "tool_options.hpp"
 #include "wave_source.hpp"
 
 namespace {
@@ -65,18 +66,6 @@ std::string json_escape(const std::string& text) {
   return out;
 }
 
-bool parse_size(const std::string& text, int& w, int& h) {
-  const size_t x = text.find('x');
-  if (x == std::string::npos) return false;
-  try {
-    size_t used_w = 0, used_h = 0;
-    w = std::stoi(text.substr(0, x), &used_w);
-    h = std::stoi(text.substr(x + 1), &used_h);
-    return used_w == x && used_h == text.size() - x - 1 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
-  } catch (const std::exception&) {
-    return false;
-  }
-}
 
 }  // namespace
 
@@ -89,18 +78,8 @@ int main(int argc, char** argv) {
   std::string size_text = "1280x720", png_path, json_path;
   double fps_step = 60.0;
   bool no_render = false, lean = false, no_spray = false;
-  app.add_option("asset", source_options.asset_path, "wave asset (.bwave)");
-  app.add_flag("--synthetic", source_options.synthetic, "play the engine's small procedural asset instead of a file");
-  app.add_option("--decimate", source_options.decimation_tolerance, "LOD: outline decimation tolerance [m], 0 = off")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--thin-distance", source_options.thinning_distance,
-                 "LOD: beyond this distance [m] use every 2nd line, beyond twice it every 4th...; 0 = off")
-      ->check(CLI::NonNegativeNumber);
   app.add_option("--frames", frames, "frames to measure (after the warm-up)")->check(CLI::Range(1, 10000000));
   app.add_option("--warmup", warmup, "frames played before measuring")->check(CLI::Range(0, 1000000));
-  app.add_option("--lines", source_options.lines, "parallel 2D lines along z")->check(CLI::Range(1, 65536));
-  app.add_option("--seed", source_options.seed, "instance seed");
-  app.add_option("--scale", source_options.world_scale, "world scale lambda (Froude)")->check(CLI::PositiveNumber);
   app.add_option("--size", size_text, "render size WxH");
   app.add_option("--rate", fps_step, "playback rate: advance() steps 1/RATE seconds")->check(CLI::PositiveNumber);
   app.add_option("--png", png_path, "write this frame's picture (see --png-frame)");
@@ -109,18 +88,16 @@ int main(int argc, char** argv) {
   app.add_flag("--no-render", no_render, "runtime only: no GL context, no upload or draw");
   app.add_flag("--lean", lean, "lean water shader (no screen-space refraction)");
   app.add_flag("--no-spray", no_spray, "do not draw spray sprites");
+  tools::add_source_options(app, source_options, 65536);
   CLI11_PARSE(app, argc, argv);
   engine::keep_freed_memory_for_reuse();  // llvmpipe allocates per draw; see the header
 
   int width = 0, height = 0;
-  if (!parse_size(size_text, width, height)) {
+  if (!tools::parse_size(size_text, width, height)) {
     std::fprintf(stderr, "breakwave-bench: --size '%s' is not WxH with positive W and H\n", size_text.c_str());
     return 2;
   }
-  if (source_options.asset_path.empty() == !source_options.synthetic) {
-    std::fprintf(stderr, "breakwave-bench: give an ASSET or --synthetic (not both)\n");
-    return 2;
-  }
+  if (!tools::check_source_options("breakwave-bench", source_options)) return 2;
   if (no_render && !png_path.empty()) {
     std::fprintf(stderr, "breakwave-bench: --png needs rendering (drop --no-render)\n");
     return 2;

@@ -18,6 +18,7 @@
 #include "breakwave/engine/camera.hpp"
 #include "breakwave/engine/context.hpp"
 #include "breakwave/engine/renderer.hpp"
+#include "tool_options.hpp"
 #include "wave_source.hpp"
 
 namespace {
@@ -99,9 +100,6 @@ void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::Rende
   }
 }
 
-bool parse_size(const std::string& text, int& w, int& h) {
-  return std::sscanf(text.c_str(), "%dx%d", &w, &h) == 2 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
-}
 
 }  // namespace
 
@@ -114,32 +112,20 @@ int main(int argc, char** argv) {
   std::string size_text = "1280x720", screenshot_path;
   int max_frames = 0;
   bool no_vsync = false;
-  app.add_option("asset", source_options.asset_path, "wave asset (.bwave)");
-  app.add_flag("--synthetic", source_options.synthetic, "play the engine's small procedural asset instead of a file");
-  app.add_option("--decimate", source_options.decimation_tolerance, "LOD: outline decimation tolerance [m], 0 = off")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--thin-distance", source_options.thinning_distance,
-                 "LOD: beyond this distance [m] use every 2nd line, beyond twice it every 4th...; 0 = off")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--lines", source_options.lines, "parallel 2D lines along z")->check(CLI::Range(1, 4096));
-  app.add_option("--seed", source_options.seed, "instance seed");
-  app.add_option("--scale", source_options.world_scale, "world scale lambda (Froude)")->check(CLI::PositiveNumber);
   app.add_option("--size", size_text, "initial window size WxH");
   app.add_option("--frames", max_frames, "quit after this many frames (0: run until closed)")->check(CLI::NonNegativeNumber);
   app.add_option("--screenshot", screenshot_path, "write the last frame to this PNG on exit");
   app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
+  tools::add_source_options(app, source_options, 4096);
   CLI11_PARSE(app, argc, argv);
   engine::keep_freed_memory_for_reuse();  // llvmpipe allocates per draw; see the header
 
   int width = 0, height = 0;
-  if (!parse_size(size_text, width, height)) {
+  if (!tools::parse_size(size_text, width, height)) {
     std::fprintf(stderr, "breakwave-play: --size '%s' is not WxH with positive W and H\n", size_text.c_str());
     return 2;
   }
-  if (source_options.asset_path.empty() == !source_options.synthetic) {
-    std::fprintf(stderr, "breakwave-play: give an ASSET or --synthetic (not both)\n");
-    return 2;
-  }
+  if (!tools::check_source_options("breakwave-play", source_options)) return 2;
   Result<std::unique_ptr<tools::WaveSource>> source = tools::WaveSource::open(source_options);
   if (!source) {
     std::fprintf(stderr, "breakwave-play: %s\n", source.status().message().c_str());
