@@ -5,14 +5,35 @@
 
 #include "breakwave/bake/mps/kernel.hpp"
 
+using breakwave::bake::mps::inverse_distance;
 using breakwave::bake::mps::lattice_constants;
 using breakwave::bake::mps::weight;
+using breakwave::bake::mps::weight_inverse;
 
 TEST(MpsKernel, WeightIsKoshizukaOka) {
   EXPECT_DOUBLE_EQ(weight(1.0, 2.1), 1.1);
   EXPECT_DOUBLE_EQ(weight(2.1, 2.1), 0.0);
   EXPECT_DOUBLE_EQ(weight(3.0, 2.1), 0.0);
   EXPECT_DOUBLE_EQ(weight(0.0, 2.1), 0.0);  // a particle is not its own neighbour
+}
+
+// The branch-free form the solver's pair loops use gives the same weight to rounding, 0 from
+// r = re on and 0 for two particles on one spot.
+TEST(MpsKernel, WeightFromInverseDistanceMatches) {
+  for (const double re : {0.021, 0.031}) {
+    for (int k = 0; k <= 500; ++k) {
+      const double r = 1e-4 * k;
+      const double dx = 0.6 * r, dy = -0.8 * r;  // the pair's distance is r to rounding
+      const double w = weight_inverse(inverse_distance(dx, dy), re);
+      EXPECT_NEAR(w, weight(std::sqrt(dx * dx + dy * dy), re), 1e-12 * (1.0 + w)) << "r = " << r << ", re = " << re;
+      if (r > re * (1.0 + 1e-12)) {
+        EXPECT_EQ(w, 0.0) << "r = " << r;
+      }
+    }
+    EXPECT_EQ(weight_inverse(inverse_distance(0.0, 0.0), re), 0.0);
+  }
+  EXPECT_EQ(inverse_distance(0.0, 0.0), 0.0);
+  EXPECT_DOUBLE_EQ(inverse_distance(3.0, 4.0), 0.2);
 }
 
 TEST(MpsKernel, LatticeN0ForRe21) {

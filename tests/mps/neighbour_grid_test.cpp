@@ -34,6 +34,12 @@ TEST(MpsNeighbourGrid, MatchesBruteForce) {
           want.push_back(static_cast<int>(j));
       std::sort(got.begin(), got.end());
       ASSERT_EQ(got, want) << "particle " << i;
+      // Each entry carries the pair's offset, the very doubles x_j - x_i, y_j - y_i.
+      for (auto k = static_cast<std::size_t>(list.offset[i]); k < static_cast<std::size_t>(list.offset[i + 1]); ++k) {
+        const auto j = static_cast<std::size_t>(list.index[k]);
+        ASSERT_EQ(list.dx[k], x[j] - x[i]) << "particle " << i << ", neighbour " << j;
+        ASSERT_EQ(list.dy[k], y[j] - y[i]) << "particle " << i << ", neighbour " << j;
+      }
     }
     for (auto& v : x) v += 0.001;
   }
@@ -66,6 +72,8 @@ TEST(MpsNeighbourGrid, RebuildsAfterThePairCountShrinksAndGrows) {
       pairs += want.size();
     }
     EXPECT_EQ(list.index.size(), pairs) << "span " << span;
+    EXPECT_EQ(list.dx.size(), pairs) << "span " << span;
+    EXPECT_EQ(list.dy.size(), pairs) << "span " << span;
   }
 }
 
@@ -127,6 +135,8 @@ TEST(MpsNeighbourGrid, SameListForAnyThreadCount) {
     grid.build(x, y, 0.031, other);
     EXPECT_EQ(other.offset, one.offset) << threads << " threads";
     EXPECT_EQ(other.index, one.index) << threads << " threads";
+    EXPECT_EQ(other.dx, one.dx) << threads << " threads";
+    EXPECT_EQ(other.dy, one.dy) << threads << " threads";
   }
   omp_set_num_threads(saved);
   EXPECT_GT(one.index.size(), 10 * x.size());  // a dense enough cloud to test anything

@@ -138,13 +138,37 @@ TEST(MpsSolver, NonFiniteVelocityIsClearError) {
   EXPECT_NE(st.message().find("non-finite"), std::string::npos) << st.message();
 }
 
+// The collision runs on the list of the last step's positions. A particle that crosses
+// more than the list's margin in one step must still be caught: here it starts 4.2 l0 away
+// (outside the 3.1 l0 list) and ends 0.2 l0 from a resting one.
+TEST(MpsSolver, CollisionFoundAfterAMoveLongerThanTheListMargin) {
+  mps::Particles p;
+  p.push(ParticleType::fluid, 0.0, 0.0);
+  p.push(ParticleType::fluid, 0.042, 0.0);
+  p.vx[1] = -4.0;  // 0.04 m in one step of 0.01 s
+  mps::SolverSettings settings;
+  settings.dt = 0.01;
+  settings.gy = 0.0;
+  auto s = mps::Solver::create(settings, p);
+  ASSERT_TRUE(s.ok());
+  ASSERT_TRUE(s.value()->step().ok());
+  EXPECT_EQ(s.value()->last_step().collisions, 2);  // the pair, seen from either particle
+  const auto& q = s.value()->particles();
+  for (std::size_t i = 0; i < q.size(); ++i)
+    if (q.id[i] == 0) {
+      EXPECT_LT(q.vx[i], 0.0);  // pushed away from the incoming particle
+    }
+}
+
 #ifdef _OPENMP
-TEST(MpsSolver, ResultDoesNotDependOnThreadCount) {
-  const std::string text = box_scene("", "x = [0.0, 0.04]\ny = [0.0, 0.08]");
+namespace {
+
+// Runs a scene for `steps` steps on 1, 2 and 3 threads and expects bitwise equal states.
+void expect_same_for_any_thread_count(const std::string& text, int steps) {
   auto run = [&](int threads) {
     omp_set_num_threads(threads);
     auto s = solver_for(text, {"solver.reorder_interval=10"});
-    for (int k = 0; k < 40 && s; ++k) EXPECT_TRUE(s->step().ok());
+    for (int k = 0; k < steps && s; ++k) EXPECT_TRUE(s->step().ok());
     return s;
   };
   const int saved = omp_get_max_threads();
@@ -166,5 +190,20 @@ TEST(MpsSolver, ResultDoesNotDependOnThreadCount) {
       ASSERT_EQ(a.p[i], b.p[i]);
     }
   }
+}
+
+}  // namespace
+
+TEST(MpsSolver, ResultDoesNotDependOnThreadCount) {
+  expect_same_for_any_thread_count(box_scene("", "x = [0.0, 0.04]\ny = [0.0, 0.08]"), 40);
+}
+
+// Large enough (over 1024 particles, many blocks of pairs) for the threaded neighbour
+// list and the pair-geometry blocks to split.
+TEST(MpsSolver, LargeSceneDoesNotDependOnThreadCount) {
+  const std::string text =
+      "[physics]\nl0 = 0.01\n[time]\nend = 1.0\n[tank]\nwidth = 0.4\nheight = 0.3\n[[fluid]]\nx = [0.0, 0.2]\n"
+      "y = [0.0, 0.25]\n";
+  expect_same_for_any_thread_count(text, 25);
 }
 #endif

@@ -55,12 +55,14 @@ void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>&
   }
 }
 
-// Neighbours of particles [begin, end) into buf from its start; offset[i + 1] gets the
-// count up to particle i, relative to begin. buf keeps its length from the last build as
-// room to write into (only its growth is value-initialised); returns the pair count.
+// Neighbours of particles [begin, end) into index/dx/dy from their start; offset[i + 1] gets
+// the count up to particle i, relative to begin. The buffers keep their length from the last
+// build as room to write into (only their growth is value-initialised); returns the pair
+// count. dx, dy are stored so that the pair geometry later reads contiguous arrays instead
+// of gathering positions; they are the same doubles as x[j] - x[i].
 std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vector<double>& y, double r2,
-                                   std::size_t begin, std::size_t end, std::vector<std::int32_t>& buf,
-                                   std::int32_t* offset) const {
+                                   std::size_t begin, std::size_t end, std::vector<std::int32_t>& index,
+                                   std::vector<double>& dx, std::vector<double>& dy, std::int32_t* offset) const {
   std::size_t count = 0;
   for (std::size_t i = begin; i < end; ++i) {
     const int c = cell_of_[i];
@@ -73,14 +75,25 @@ std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vect
       // candidates is one contiguous run, visited in the fixed cell-then-sorted order.
       const auto k0 = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(jy * nx_ + x_lo)]);
       const auto k1 = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(jy * nx_ + x_hi) + 1]);
-      if (buf.size() < count + (k1 - k0)) buf.resize(2 * (count + (k1 - k0)));
-      std::int32_t* dst = buf.data() + count;
+      if (index.size() < count + (k1 - k0)) {
+        // Growth is value-initialised, and the buffers were cut to the last pair count: grow
+        // by a sixteenth, not by doubling, so a build zeroes a little tail, not a whole list.
+        const std::size_t room = (count + (k1 - k0)) + (count + (k1 - k0)) / 16 + 64;
+        index.resize(room);
+        dx.resize(room);
+        dy.resize(room);
+      }
+      std::int32_t* dst = index.data() + count;
+      double* dst_x = dx.data() + count;
+      double* dst_y = dy.data() + count;
       std::size_t kept = 0;
       for (std::size_t k = k0; k < k1; ++k) {
-        const double dx = sorted_x_[k] - xi, dy = sorted_y_[k] - yi;
+        const double ex = sorted_x_[k] - xi, ey = sorted_y_[k] - yi;
         const std::int32_t j = sorted_[k];
         dst[kept] = j;  // written always, kept only if close: no branch to mispredict
-        kept += static_cast<std::size_t>((dx * dx + dy * dy < r2) & (j != self));
+        dst_x[kept] = ex;
+        dst_y[kept] = ey;
+        kept += static_cast<std::size_t>((ex * ex + ey * ey < r2) & (j != self));
       }
       count += kept;
     }
@@ -102,7 +115,10 @@ void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double
   threads = omp_get_max_threads();
 #endif
   if (threads <= 1 || n < 1024) {
-    out.index.resize(collect(x, y, r2, 0, n, out.index, out.offset.data()));
+    const std::size_t pairs = collect(x, y, r2, 0, n, out.index, out.dx, out.dy, out.offset.data());
+    out.index.resize(pairs);
+    out.dx.resize(pairs);
+    out.dy.resize(pairs);
     return;
   }
 #ifdef _OPENMP
@@ -115,7 +131,8 @@ void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto parts = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
-    const std::size_t count = collect(x, y, r2, begin, end, chunks_[t], out.offset.data());
+    Pairs& mine = chunks_[t];
+    const std::size_t count = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data());
     chunk_base_[t + 1] = count;
 #pragma omp barrier
 #pragma omp single
@@ -123,11 +140,15 @@ void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double
       chunk_base_[0] = 0;
       for (std::size_t c = 0; c < parts; ++c) chunk_base_[c + 1] += chunk_base_[c];
       out.index.resize(chunk_base_[parts]);
+      out.dx.resize(chunk_base_[parts]);
+      out.dy.resize(chunk_base_[parts]);
     }
     const std::size_t base = chunk_base_[t];
     for (std::size_t i = begin; i < end; ++i) out.offset[i + 1] += static_cast<std::int32_t>(base);
-    std::copy(chunks_[t].begin(), chunks_[t].begin() + static_cast<std::ptrdiff_t>(count),
-              out.index.begin() + static_cast<std::ptrdiff_t>(base));
+    const auto len = static_cast<std::ptrdiff_t>(count), at = static_cast<std::ptrdiff_t>(base);
+    std::copy(mine.index.begin(), mine.index.begin() + len, out.index.begin() + at);
+    std::copy(mine.dx.begin(), mine.dx.begin() + len, out.dx.begin() + at);
+    std::copy(mine.dy.begin(), mine.dy.begin() + len, out.dy.begin() + at);
   }
 #endif
 }

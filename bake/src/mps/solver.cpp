@@ -64,6 +64,7 @@ Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<
   dvx_.assign(n, 0.0);
   dvy_.assign(n, 0.0);
   n_start_.assign(n, 0.0);
+  near_.assign(n, 0);
   surface_.assign(n, 0);
   fluid_count_ = particles_.count(ParticleType::fluid);
   reorder();
@@ -130,7 +131,27 @@ void Solver::reorder() {
   permute(p.p);
   permute(p.n);
   permute(surface_);
-  grid_.build(p.x, p.y, radius, neighbours_);
+  build_list();
+}
+
+// The list of all pairs closer than the larger influence radius, at the present positions,
+// which are kept so that list_is_stale() can bound how far the particles have moved since.
+void Solver::build_list() {
+  const double radius = std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0;
+  grid_.build(particles_.x, particles_.y, radius, neighbours_);
+  list_x_ = particles_.x;  // same length every time: no allocation after the first
+  list_y_ = particles_.y;
+}
+
+// A pair closer than radius - margin now was inside the list's radius when it was built,
+// unless the two have moved by margin together: 2 max|x - x_built| >= margin.
+bool Solver::list_is_stale(double margin) const {
+  double d2 = 0.0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double dx = particles_.x[i] - list_x_[i], dy = particles_.y[i] - list_y_[i];
+    d2 = std::max(d2, dx * dx + dy * dy);
+  }
+  return 4.0 * d2 >= margin * margin;
 }
 
 }  // namespace breakwave::bake::mps

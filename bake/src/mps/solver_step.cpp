@@ -3,6 +3,9 @@
 // depend on the number of OpenMP threads.
 #include <algorithm>
 #include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "breakwave/bake/mps/pressure_solver.hpp"
 #include "breakwave/bake/mps/solver.hpp"
@@ -16,17 +19,21 @@ inline std::size_t u(Index i) { return static_cast<std::size_t>(i); }
 
 Status Solver::step() {
   const double dt = choose_dt();
+  const double radius = std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0;
   if (settings_.reorder_interval > 0 && step_count_ > 0 && step_count_ % settings_.reorder_interval == 0) reorder();
-  if (settings_.source == SourceTerm::mixed) start_density();
+  // The list from the last step's post-collision positions serves the start of this step
+  // (n^k and viscosity) and the collision; then one list at the post-collision positions
+  // serves number density, Poisson equation and gradient. Each use checks that the
+  // particles have not moved far enough since the build to bring a new pair into its range.
+  if (list_is_stale(radius - settings_.re_density * settings_.l0)) build_list();
+  start_of_step_pairs();
   explicit_forces(dt);
   move_walls(time_ + dt);
-  // One neighbour list at the temporary positions serves collision, number density,
-  // Poisson equation and gradient, and the next step's viscosity.
-  grid_.build(particles_.x, particles_.y, std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0,
-              neighbours_);
+  if (list_is_stale(radius - settings_.collision_distance * settings_.l0)) build_list();
   last_ = StepStats{};
   last_.dt = dt;
   last_.collisions = collide(dt);
+  build_list();
   pair_geometry();
   number_density();
   mark_free_surface();
@@ -55,59 +62,49 @@ void Solver::move_walls(double t_next) {
   }
 }
 
-// Number density n^k at the start of the step, for the density term of the mixed source.
-// The neighbour list from the last step's temporary positions still holds every pair
-// inside re_density: particles have moved by dt (u - u*) since, far less than the
-// margin re_laplacian - re_density.
-void Solver::start_density() {
+// One pass over the pairs at the start-of-step positions: the number density n^k for the
+// density term of the mixed source (rows with a pressure equation), and the viscosity term (Laplacian model, eq. (3)) of
+// the fluid, kept in ax_, ay_. One sqrt and one division per pair, and branch-free weights:
+// about half of the listed pairs lie outside re_density, a branch there mispredicts.
+void Solver::start_of_step_pairs() {
   const Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
-  const double rn = settings_.re_density * settings_.l0;
+  const double rn = settings_.re_density * settings_.l0, rl = settings_.re_laplacian * settings_.l0;
+  const double c = settings_.nu * 2.0 * kDim / (lattice_.lambda * lattice_.n0_laplacian);
+  const bool mixed = settings_.source == SourceTerm::mixed;
 #pragma omp parallel for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
-    double sum = 0.0;
+    const bool viscous = c > 0.0 && p.type[i] == ParticleType::fluid;
+    n_start_[i] = ax_[i] = ay_[i] = 0.0;
+    // Dummy particles have no pressure equation, so nothing reads their n^k.
+    if (!viscous && !(mixed && p.type[i] != ParticleType::dummy)) continue;
+    double sum = 0.0, lx = 0.0, ly = 0.0;
     for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
       const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-      sum += weight(std::sqrt(dx * dx + dy * dy), rn);  // std::hypot costs several times more
-    }
-    n_start_[i] = sum;
-  }
-}
-
-// Viscosity (Laplacian model, eq. (3)) and gravity give the temporary velocity u*;
-// the fluid then moves to x* = x + dt u*.
-void Solver::explicit_forces(double dt) {
-  Particles& p = particles_;
-  const Index n = static_cast<Index>(p.size());
-  const double re = settings_.re_laplacian * settings_.l0;
-  const double c = settings_.nu * 2.0 * kDim / (lattice_.lambda * lattice_.n0_laplacian);
-#pragma omp parallel for schedule(static)
-  for (Index ii = 0; ii < n; ++ii) {
-    const std::size_t i = u(ii);
-    ax_[i] = ay_[i] = 0.0;
-    if (p.type[i] != ParticleType::fluid) continue;
-    double lx = 0.0, ly = 0.0;
-    if (c > 0.0) {
-      for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
-        const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
-        if (p.type[j] == ParticleType::dummy) continue;
-        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-        const double r2 = dx * dx + dy * dy;
-        if (r2 >= re * re) continue;
-        const double w = weight(std::sqrt(r2), re);
+      const double inv_r = inverse_distance(p.x[j] - p.x[i], p.y[j] - p.y[i]);
+      sum += weight_inverse(inv_r, rn);
+      if (viscous) {
+        // Dummy particles carry no velocity of their own into the viscosity.
+        const double w = p.type[j] == ParticleType::dummy ? 0.0 : weight_inverse(inv_r, rl);
         lx += (p.vx[j] - p.vx[i]) * w;
         ly += (p.vy[j] - p.vy[i]) * w;
       }
     }
-    ax_[i] = c * lx + settings_.gx;
-    ay_[i] = c * ly + settings_.gy;
+    n_start_[i] = sum;
+    ax_[i] = c * lx;
+    ay_[i] = c * ly;
   }
+}
+
+// Gravity and the viscosity from start_of_step_pairs() give the temporary velocity u*;
+// the fluid then moves to x* = x + dt u*.
+void Solver::explicit_forces(double dt) {
+  Particles& p = particles_;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.type[i] != ParticleType::fluid) continue;
-    p.vx[i] += dt * ax_[i];
-    p.vy[i] += dt * ay_[i];
+    p.vx[i] += dt * (ax_[i] + settings_.gx);
+    p.vy[i] += dt * (ay_[i] + settings_.gy);
     p.x[i] += dt * p.vx[i];
     p.y[i] += dt * p.vy[i];
   }
@@ -152,34 +149,63 @@ int Solver::collide(double dt) {
   return hits;
 }
 
-// Weights and gradient vectors of every neighbour pair, once per step after the collision.
-void Solver::pair_geometry() {
-  const Particles& p = particles_;
-  const Index n = static_cast<Index>(p.size());
+// Weights and gradient vectors of pairs [begin, end) from the list's contiguous dx, dy.
+// With SSE2 two pairs at a time (GCC does not vectorise the scalar loop: sqrt may set errno
+// and a division under r > 0 may trap); the operations are the scalar ones, IEEE-exact in
+// either lane, so a pair's values do not depend on where a block starts.
+void Solver::pair_block(std::size_t begin, std::size_t end) {
   const double rn = settings_.re_density * settings_.l0, rl = settings_.re_laplacian * settings_.l0;
+  const double* dx = neighbours_.dx.data();
+  const double* dy = neighbours_.dy.data();
+  double* wn_out = pair_wn_.data();
+  double* wl_out = pair_wl_.data();
+  double* gx_out = pair_gx_.data();
+  double* gy_out = pair_gy_.data();
+  std::size_t k = begin;
+#if defined(__SSE2__)
+  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), tiny = _mm_set1_pd(1e-300);
+  const __m128d vrn = _mm_set1_pd(rn), vrl = _mm_set1_pd(rl);
+  for (; k + 2 <= end; k += 2) {
+    const __m128d ex = _mm_loadu_pd(dx + k), ey = _mm_loadu_pd(dy + k);
+    const __m128d r2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
+    // 1/r, and 0 where r = 0 (as inverse_distance): the max keeps the division finite.
+    const __m128d inv_r = _mm_and_pd(_mm_div_pd(one, _mm_sqrt_pd(_mm_max_pd(r2, tiny))), _mm_cmpgt_pd(r2, zero));
+    const __m128d wn = _mm_max_pd(_mm_sub_pd(_mm_mul_pd(vrn, inv_r), one), zero);
+    const __m128d wl = _mm_max_pd(_mm_sub_pd(_mm_mul_pd(vrl, inv_r), one), zero);
+    const __m128d g = _mm_mul_pd(_mm_mul_pd(wn, inv_r), inv_r);  // w / r^2
+    _mm_storeu_pd(wn_out + k, wn);
+    _mm_storeu_pd(wl_out + k, wl);
+    _mm_storeu_pd(gx_out + k, _mm_mul_pd(ex, g));
+    _mm_storeu_pd(gy_out + k, _mm_mul_pd(ey, g));
+  }
+#endif
+  for (; k < end; ++k) {
+    const double inv_r = inverse_distance(dx[k], dy[k]);
+    const double wn = weight_inverse(inv_r, rn);
+    const double g = wn * inv_r * inv_r;  // w / r^2
+    wn_out[k] = wn;
+    wl_out[k] = weight_inverse(inv_r, rl);
+    gx_out[k] = dx[k] * g;
+    gy_out[k] = dy[k] * g;
+  }
+}
+
+// Weights and gradient vectors of every neighbour pair, once per step after the collision,
+// in blocks of pairs (a fixed split, so also the same values for any thread count).
+void Solver::pair_geometry() {
   const std::size_t pairs = neighbours_.index.size();
   pair_wn_.resize(pairs);
   pair_wl_.resize(pairs);
   pair_gx_.resize(pairs);
   pair_gy_.resize(pairs);
+  constexpr std::size_t kBlock = 1024;
+  const Index blocks = static_cast<Index>((pairs + kBlock - 1) / kBlock);
 #pragma omp parallel for schedule(static)
-  for (Index ii = 0; ii < n; ++ii) {
-    const std::size_t i = u(ii);
-    for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-      const double r2 = dx * dx + dy * dy;
-      const double r = std::sqrt(r2);
-      const double wn = weight(r, rn);
-      pair_wn_[u(k)] = wn;
-      pair_wl_[u(k)] = weight(r, rl);
-      pair_gx_[u(k)] = wn > 0.0 ? dx * wn / r2 : 0.0;
-      pair_gy_[u(k)] = wn > 0.0 ? dy * wn / r2 : 0.0;
-    }
-  }
+  for (Index b = 0; b < blocks; ++b) pair_block(u(b) * kBlock, std::min(pairs, (u(b) + 1) * kBlock));
 }
 
-// Number density n_i = sum_j w(r_ij) over every particle type (eq. (2)).
+// Number density n_i = sum_j w(r_ij) over every particle type (eq. (2)), and the count of
+// neighbours inside re_density for the free-surface check.
 void Solver::number_density() {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
@@ -187,8 +213,13 @@ void Solver::number_density() {
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     double sum = 0.0;
-    for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) sum += pair_wn_[u(k)];
+    std::int32_t near = 0;
+    for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
+      sum += pair_wn_[u(k)];
+      near += pair_wn_[u(k)] > 0.0 ? 1 : 0;
+    }
     p.n[i] = sum;
+    near_[i] = near;
   }
 }
 
@@ -196,20 +227,11 @@ void Solver::number_density() {
 // fraction of a full lattice's. Dummy particles are never part of the equation.
 void Solver::mark_free_surface() {
   const Particles& p = particles_;
-  const Index n = static_cast<Index>(p.size());
   const double limit = settings_.surface_beta * lattice_.n0_density;
   const double min_count = settings_.surface_neighbours * lattice_.neighbours_density;
   int count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
-  for (Index ii = 0; ii < n; ++ii) {
-    const std::size_t i = u(ii);
-    bool surface = p.type[i] == ParticleType::dummy || p.n[i] < limit;
-    if (!surface && min_count > 0.0) {
-      int near = 0;
-      for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k)
-        if (pair_wn_[u(k)] > 0.0) ++near;
-      surface = near < min_count;
-    }
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool surface = p.type[i] == ParticleType::dummy || p.n[i] < limit || double(near_[i]) < min_count;
     surface_[i] = surface ? 1 : 0;
     if (surface && p.type[i] == ParticleType::fluid) ++count;
   }
@@ -306,7 +328,9 @@ void Solver::correct_velocity(double dt) {
     double pmin = p.p[i];
     for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
       const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
-      if (p.type[j] != ParticleType::dummy && pair_wn_[u(k)] > 0.0) pmin = std::min(pmin, p.p[j]);
+      // p_i stands in for a pair that does not count: min(pmin, p_i) = pmin, no branch.
+      const bool counts = p.type[j] != ParticleType::dummy && pair_wn_[u(k)] > 0.0;
+      pmin = std::min(pmin, counts ? p.p[j] : p.p[i]);
     }
     double gx = 0.0, gy = 0.0, cxx = 0.0, cxy = 0.0, cyy = 0.0;
     for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
@@ -316,7 +340,7 @@ void Solver::correct_velocity(double dt) {
       gx += (p.p[j] - pmin) * ex;
       gy += (p.p[j] - pmin) * ey;
       if (corrected) {
-        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+        const double dx = neighbours_.dx[u(k)], dy = neighbours_.dy[u(k)];  // the list's build positions are these
         cxx += ex * dx;  // w dx dx / r^2
         cxy += ex * dy;
         cyy += ey * dy;

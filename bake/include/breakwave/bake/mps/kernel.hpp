@@ -1,10 +1,33 @@
 // The MPS weight function and the initial-lattice constants n0 and lambda.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace breakwave::bake::mps {
 
 // Koshizuka & Oka 1996 eq. (1): w(r) = re/r - 1 for 0 < r < re, else 0.
 inline double weight(double r, double re) { return (r > 0.0 && r < re) ? re / r - 1.0 : 0.0; }
+
+// 1/r of the pair (dx, dy), and 0 for r = 0 (two particles on one spot have no weight).
+inline double inverse_distance(double dx, double dy) {
+  const double r2 = dx * dx + dy * dy;
+  return r2 > 0.0 ? 1.0 / std::sqrt(r2) : 0.0;
+}
+
+// The same weight from 1/r, without a branch on r < re: re/r - 1 <= 0 from r = re on, and
+// inv_r = 0 (r = 0) gives 0. Hot loops use it, where half the pairs lie beyond re.
+// With SSE2 it is one maxsd: std::max keeps the sign of a zero, so GCC makes it a branch.
+inline double weight_inverse(double inv_r, double re) {
+#if defined(__SSE2__)
+  return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(re * inv_r - 1.0), _mm_setzero_pd()));
+#else
+  return std::max(re * inv_r - 1.0, 0.0);
+#endif
+}
 
 // Constants of a particle inside a full square lattice of spacing l0.
 struct LatticeConstants {

@@ -11,6 +11,7 @@ namespace breakwave::bake::mps {
 struct NeighbourList {
   std::vector<std::int32_t> offset;  // size N+1: neighbours of i are index[offset[i]..offset[i+1])
   std::vector<std::int32_t> index;   // neighbour j (never i itself), all with r < radius
+  std::vector<double> dx, dy;        // per entry: x_j - x_i, y_j - y_i at the build positions
   std::vector<std::int32_t> order;   // the particles in cell order; every list runs in this order
 };
 
@@ -26,8 +27,14 @@ class NeighbourGrid {
 
  private:
   void bin(const std::vector<double>& x, const std::vector<double>& y, double radius);
+  // One list (or one thread's part of it): index, dx, dy per entry.
+  struct Pairs {
+    std::vector<std::int32_t> index;
+    std::vector<double> dx, dy;
+  };
   std::size_t collect(const std::vector<double>& x, const std::vector<double>& y, double r2, std::size_t begin,
-                      std::size_t end, std::vector<std::int32_t>& buf, std::int32_t* offset) const;
+                      std::size_t end, std::vector<std::int32_t>& index, std::vector<double>& dx,
+                      std::vector<double>& dy, std::int32_t* offset) const;
 
   double min_x_ = 0.0, min_y_ = 0.0, cell_ = 1.0;
   int nx_ = 0, ny_ = 0;
@@ -36,7 +43,7 @@ class NeighbourGrid {
   std::vector<std::int32_t> sorted_;       // particles grouped by cell
   std::vector<double> sorted_x_, sorted_y_;  // their positions, contiguous per grid row
   std::vector<std::int32_t> cursor_;       // fill position per cell during binning
-  std::vector<std::vector<std::int32_t>> chunks_;  // per-thread lists (OpenMP build)
+  std::vector<Pairs> chunks_;              // per-thread lists (OpenMP build)
   std::vector<std::size_t> chunk_base_;    // where each thread's list starts
 };
 

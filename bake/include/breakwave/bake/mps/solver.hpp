@@ -59,10 +59,13 @@ class Solver {
 
   double choose_dt() const;
   void move_walls(double t_next);
-  void start_density();
+  void start_of_step_pairs();
   void explicit_forces(double dt);
+  bool list_is_stale(double margin) const;
+  void build_list();
   int collide(double dt);
   void pair_geometry();
+  void pair_block(std::size_t begin, std::size_t end);
   void number_density();
   void mark_free_surface();
   Status solve_pressure(double dt);
@@ -83,6 +86,8 @@ class Solver {
   // and (r_j - r_i) w(re_density) / r^2 for the gradient and divergence models.
   std::vector<double> pair_wn_, pair_wl_, pair_gx_, pair_gy_;
   std::vector<double> n_start_;  // number density at the start of the step (mixed source)
+  std::vector<std::int32_t> near_;  // neighbours inside re_density (free-surface check)
+  std::vector<double> list_x_, list_y_;  // positions the neighbour list was built at
   std::vector<std::uint8_t> surface_;
   std::vector<std::int32_t> order_;
   std::size_t fluid_count_ = 0;
