@@ -325,20 +325,22 @@ void Solver::correct_velocity(double dt) {
     const std::size_t i = u(ii);
     dvx_[i] = dvy_[i] = 0.0;
     if (p.type[i] != ParticleType::fluid) continue;
-    double pmin = p.p[i];
+    // One pass: sum (p_j - pmin) e_j = sum p_j e_j - pmin sum e_j, with pmin the minimum over
+    // the pairs inside re_density (Koshizuka et al. 1998). Dummy neighbours do not count:
+    // their e is masked to 0, and p_i stands in for their pressure in the minimum.
+    const double pi = p.p[i];
+    double pmin = pi, gx = 0.0, gy = 0.0, sx = 0.0, sy = 0.0, cxx = 0.0, cxy = 0.0, cyy = 0.0;
     for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
       const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
-      // p_i stands in for a pair that does not count: min(pmin, p_i) = pmin, no branch.
-      const bool counts = p.type[j] != ParticleType::dummy && pair_wn_[u(k)] > 0.0;
-      pmin = std::min(pmin, counts ? p.p[j] : p.p[i]);
-    }
-    double gx = 0.0, gy = 0.0, cxx = 0.0, cxy = 0.0, cyy = 0.0;
-    for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
-      if (p.type[j] == ParticleType::dummy) continue;
-      const double ex = pair_gx_[u(k)], ey = pair_gy_[u(k)];  // r w / r^2
-      gx += (p.p[j] - pmin) * ex;
-      gy += (p.p[j] - pmin) * ey;
+      const bool solid = p.type[j] != ParticleType::dummy;
+      const double mask = solid ? 1.0 : 0.0;
+      const double ex = mask * pair_gx_[u(k)], ey = mask * pair_gy_[u(k)];  // r w / r^2
+      const double pj = p.p[j];
+      pmin = std::min(pmin, solid && pair_wn_[u(k)] > 0.0 ? pj : pi);
+      gx += pj * ex;
+      gy += pj * ey;
+      sx += ex;
+      sy += ey;
       if (corrected) {
         const double dx = neighbours_.dx[u(k)], dy = neighbours_.dy[u(k)];  // the list's build positions are these
         cxx += ex * dx;  // w dx dx / r^2
@@ -346,6 +348,8 @@ void Solver::correct_velocity(double dt) {
         cyy += ey * dy;
       }
     }
+    gx -= pmin * sx;
+    gy -= pmin * sy;
     double mxx = kDim, mxy = 0.0, myy = kDim;  // C^-1, d I in a full lattice
     const double det = (cxx * cyy - cxy * cxy) / (n0 * n0);
     if (corrected && det >= kMinDet) {
