@@ -141,9 +141,10 @@ void PressureSolver::Impl::reorder_rows(int part) {
   const std::uint8_t* s = in_s.data();
   std::vector<int>& col = scratch_col[part];
   std::vector<double>& val = scratch_value[part];
+  const int last_s = sep.empty() ? -1 : sep.back();
   for (int i = part_begin(part); i < part_end(part); ++i) {
     int k = outer[i];
-    if (part == 1) {
+    if (part == 1 && outer[i] < outer[i + 1] && inner[outer[i]] <= last_s) {  // else no S column
       while (k < outer[i + 1] && !s[inner[k]]) ++k;
       while (k < outer[i + 1] && s[inner[k]]) ++k;
     }
