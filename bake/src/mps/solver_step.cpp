@@ -204,22 +204,36 @@ void Solver::pair_geometry() {
   for (Index b = 0; b < blocks; ++b) pair_block(u(b) * kBlock, std::min(pairs, (u(b) + 1) * kBlock));
 }
 
-// Number density n_i = sum_j w(r_ij) over every particle type (eq. (2)), and the count of
-// neighbours inside re_density for the free-surface check.
+// Number density n_i = sum_j w(r_ij) over every particle type (eq. (2)), the count of
+// neighbours inside re_density for the free-surface check, and the compacted inner pairs.
+// Every entry is written and only the inner ones are kept: no branch on w > 0.
 void Solver::number_density() {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
+  const std::size_t pairs = neighbours_.index.size();
+  inner_j_.resize(pairs);
+  inner_gx_.resize(pairs);
+  inner_gy_.resize(pairs);
+  inner_dx_.resize(pairs);
+  inner_dy_.resize(pairs);
 #pragma omp parallel for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
+    const auto begin = u(neighbours_.offset[i]), end = u(neighbours_.offset[i + 1]);
     double sum = 0.0;
-    std::int32_t near = 0;
-    for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
-      sum += pair_wn_[u(k)];
-      near += pair_wn_[u(k)] > 0.0 ? 1 : 0;
+    std::size_t m = begin;
+    for (std::size_t k = begin; k < end; ++k) {
+      const double wn = pair_wn_[k];
+      sum += wn;
+      inner_j_[m] = neighbours_.index[k];
+      inner_gx_[m] = pair_gx_[k];
+      inner_gy_[m] = pair_gy_[k];
+      inner_dx_[m] = neighbours_.dx[k];
+      inner_dy_[m] = neighbours_.dy[k];
+      m += wn > 0.0 ? 1 : 0;
     }
     p.n[i] = sum;
-    near_[i] = near;
+    near_[i] = static_cast<std::int32_t>(m - begin);
   }
 }
 
@@ -278,13 +292,15 @@ Status Solver::solve_pressure(double dt) {
     double src = density_gamma * rho / (dt * density_time) * (density - n0) / n0;
     if (mixed) {
       double div = 0.0;
-      for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
-        const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
+      // Only pairs inside re_density have a gradient vector (r w / r^2 = 0 beyond).
+      const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
+      for (std::size_t k = begin; k < end; ++k) {
+        const auto j = static_cast<std::size_t>(inner_j_[k]);
         // A wall-dummy pair counts twice: the dummy row, which would hold the other half
         // of the pair's divergence, has no equation (Gauss: the sum of the sources over
         // all rows must stay the total flux rho g / l0 per column).
         const double twice = p.type[j] == ParticleType::dummy ? 2.0 : 1.0;
-        div += twice * ((star_vx(j) - star_vx(i)) * pair_gx_[u(k)] + (star_vy(j) - star_vy(i)) * pair_gy_[u(k)]);
+        div += twice * ((star_vx(j) - star_vx(i)) * inner_gx_[k] + (star_vy(j) - star_vy(i)) * inner_gy_[k]);
       }
       src -= rho / dt * kDim / n0 * div;
     }
@@ -325,24 +341,25 @@ void Solver::correct_velocity(double dt) {
     const std::size_t i = u(ii);
     dvx_[i] = dvy_[i] = 0.0;
     if (p.type[i] != ParticleType::fluid) continue;
-    // One pass: sum (p_j - pmin) e_j = sum p_j e_j - pmin sum e_j, with pmin the minimum over
-    // the pairs inside re_density (Koshizuka et al. 1998). Dummy neighbours do not count:
-    // their e is masked to 0, and p_i stands in for their pressure in the minimum.
+    // One pass: sum (p_j - pmin) e_j = sum p_j e_j - pmin sum e_j, over the pairs inside
+    // re_density, whose minimum is pmin (Koshizuka et al. 1998). Dummy neighbours do not
+    // count: their e is masked to 0, and p_i stands in for their pressure in the minimum.
     const double pi = p.p[i];
     double pmin = pi, gx = 0.0, gy = 0.0, sx = 0.0, sy = 0.0, cxx = 0.0, cxy = 0.0, cyy = 0.0;
-    for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
+    const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
+    for (std::size_t k = begin; k < end; ++k) {
+      const auto j = static_cast<std::size_t>(inner_j_[k]);
       const bool solid = p.type[j] != ParticleType::dummy;
       const double mask = solid ? 1.0 : 0.0;
-      const double ex = mask * pair_gx_[u(k)], ey = mask * pair_gy_[u(k)];  // r w / r^2
+      const double ex = mask * inner_gx_[k], ey = mask * inner_gy_[k];  // r w / r^2
       const double pj = p.p[j];
-      pmin = std::min(pmin, solid && pair_wn_[u(k)] > 0.0 ? pj : pi);
+      pmin = std::min(pmin, solid ? pj : pi);
       gx += pj * ex;
       gy += pj * ey;
       sx += ex;
       sy += ey;
       if (corrected) {
-        const double dx = neighbours_.dx[u(k)], dy = neighbours_.dy[u(k)];  // the list's build positions are these
+        const double dx = inner_dx_[k], dy = inner_dy_[k];  // the list's build positions are these
         cxx += ex * dx;  // w dx dx / r^2
         cxy += ex * dy;
         cyy += ey * dy;

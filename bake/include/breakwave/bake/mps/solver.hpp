@@ -87,6 +87,11 @@ class Solver {
   std::vector<double> pair_wn_, pair_wl_, pair_gx_, pair_gy_;
   std::vector<double> n_start_;  // number density at the start of the step (mixed source)
   std::vector<std::int32_t> near_;  // neighbours inside re_density (free-surface check)
+  // The pairs inside re_density (w > 0), compacted at the start of each particle's range
+  // of the list: entries offset[i] .. offset[i] + near_[i]. The divergence and gradient
+  // models only sum over these (about 13 of some 30 listed pairs), in list order.
+  std::vector<std::int32_t> inner_j_;
+  std::vector<double> inner_gx_, inner_gy_, inner_dx_, inner_dy_;
   std::vector<double> list_x_, list_y_;  // positions the neighbour list was built at
   std::vector<std::uint8_t> surface_;
   std::vector<std::int32_t> order_;
