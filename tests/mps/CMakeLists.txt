@@ -6,7 +6,7 @@ endif()
 
 breakwave_test(mps_unit_tests
   SOURCES kernel_test.cpp neighbour_grid_test.cpp wall_motion_test.cpp scene_test.cpp
-          snapshot_writer_test.cpp solver_test.cpp hydrostatic_first_step_test.cpp
+          snapshot_writer_test.cpp solver_test.cpp hydrostatic_first_step_test.cpp pressure_solver_test.cpp
   LIBS breakwave::bake LABELS unit TIMEOUT 300)
 
 breakwave_test(mps_validation_tests

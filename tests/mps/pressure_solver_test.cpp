@@ -1,0 +1,126 @@
+// The pressure Poisson solve on a lattice block: the returned pressure meets the tolerance
+// on the true residual of A p = b (A rebuilt here from its definition, not from the
+// solver's matrix), free-surface and dummy particles get p = 0, and a warm start from the
+// solution needs no iteration.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <vector>
+
+#include "breakwave/bake/mps/kernel.hpp"
+#include "breakwave/bake/mps/neighbour_grid.hpp"
+#include "breakwave/bake/mps/particles.hpp"
+#include "breakwave/bake/mps/pressure_solver.hpp"
+#include "breakwave/bake/mps/solver_settings.hpp"
+
+using namespace breakwave::bake::mps;
+
+namespace {
+
+// A 16 x 12 block of fluid on a floor of one wall and two dummy rows; the top fluid row is
+// the free surface. b varies over the block so that p is not a multiple of one mode.
+struct Problem {
+  Particles particles;
+  NeighbourList neighbours;
+  std::vector<double> weight_l;
+  std::vector<std::uint8_t> surface;
+  std::vector<double> source;
+  double c = 0.0;
+
+  Problem() {
+    const double l0 = 0.01;
+    for (int row = -3; row < 12; ++row)
+      for (int col = 0; col < 16; ++col) {
+        const ParticleType t = row >= 0 ? ParticleType::fluid : row == -1 ? ParticleType::wall : ParticleType::dummy;
+        particles.push(t, l0 * col, l0 * row);
+        surface.push_back(row == 11 ? 1 : 0);
+      }
+    const double re = 3.1 * l0;
+    NeighbourGrid grid;
+    grid.build(particles.x, particles.y, re, neighbours);
+    weight_l.resize(neighbours.index.size());
+    for (std::size_t k = 0; k < weight_l.size(); ++k)
+      weight_l[k] = weight(std::hypot(neighbours.dx[k], neighbours.dy[k]), re);
+    c = 2.0 * 2.0 / (l0 * l0);  // any positive scale
+    for (std::size_t i = 0; i < particles.size(); ++i)
+      source.push_back(1000.0 * (1.0 + 0.3 * std::sin(7.0 * particles.x[i]) + 0.5 * particles.y[i]));
+  }
+
+  bool unknown(std::size_t i) const { return particles.type[i] != ParticleType::dummy && surface[i] == 0; }
+
+  // |b - A p| and |b| over the unknowns, A p from eq. (3): sum_j c w_ij (p_i - p_j) over
+  // the non-dummy neighbours, p_j = 0 on the free surface.
+  void residual(const std::vector<double>& p, double& r_norm, double& b_norm) const {
+    double rr = 0.0, bb = 0.0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      if (!unknown(i)) continue;
+      double ap = 0.0;
+      for (std::int32_t k = neighbours.offset[i]; k < neighbours.offset[i + 1]; ++k) {
+        const auto j = static_cast<std::size_t>(neighbours.index[static_cast<std::size_t>(k)]);
+        if (particles.type[j] == ParticleType::dummy) continue;
+        ap += c * weight_l[static_cast<std::size_t>(k)] * (p[i] - (unknown(j) ? p[j] : 0.0));
+      }
+      rr += (source[i] - ap) * (source[i] - ap);
+      bb += source[i] * source[i];
+    }
+    r_norm = std::sqrt(rr);
+    b_norm = std::sqrt(bb);
+  }
+};
+
+}  // namespace
+
+TEST(MpsPressureSolver, MeetsToleranceOnTrueResidual) {
+  const Problem pb;
+  for (const Preconditioner pc : {Preconditioner::incomplete_cholesky, Preconditioner::jacobi}) {
+    SolverSettings settings;
+    settings.tolerance = 1e-8;
+    settings.preconditioner = pc;
+    PressureSolver solver;
+    std::vector<double> p(pb.particles.size(), 0.0);
+    const PoissonResult res = solver.solve(pb.particles, pb.neighbours, pb.weight_l, pb.surface, pb.source, pb.c, settings, p);
+    ASSERT_TRUE(res.converged);
+    EXPECT_GT(res.iterations, 0);
+    EXPECT_LE(res.error, settings.tolerance);
+    double r_norm = 0.0, b_norm = 0.0;
+    pb.residual(p, r_norm, b_norm);
+    // The recursive residual that stopped CG drifts from the true one only by rounding.
+    EXPECT_LE(r_norm, 1.5 * settings.tolerance * b_norm);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!pb.unknown(i)) {
+        EXPECT_EQ(p[i], 0.0) << "particle " << i;
+      }
+    }
+  }
+}
+
+TEST(MpsPressureSolver, IncompleteCholeskyNeedsFewerIterationsThanJacobi) {
+  const Problem pb;
+  int iterations[2] = {};
+  for (const Preconditioner pc : {Preconditioner::incomplete_cholesky, Preconditioner::jacobi}) {
+    SolverSettings settings;
+    settings.preconditioner = pc;
+    PressureSolver solver;
+    std::vector<double> p(pb.particles.size(), 0.0);
+    const PoissonResult res = solver.solve(pb.particles, pb.neighbours, pb.weight_l, pb.surface, pb.source, pb.c, settings, p);
+    ASSERT_TRUE(res.converged);
+    iterations[pc == Preconditioner::jacobi] = res.iterations;
+  }
+  EXPECT_LT(iterations[0], iterations[1]);
+}
+
+TEST(MpsPressureSolver, WarmStartFromSolutionNeedsNoIteration) {
+  const Problem pb;
+  SolverSettings settings;
+  PressureSolver solver;
+  std::vector<double> p(pb.particles.size(), 0.0);
+  ASSERT_TRUE(solver.solve(pb.particles, pb.neighbours, pb.weight_l, pb.surface, pb.source, pb.c, settings, p).converged);
+  const std::vector<double> first = p;
+  // A tighter first solve makes the second start below the (looser) tolerance.
+  settings.tolerance = 1e-3;
+  const PoissonResult again = solver.solve(pb.particles, pb.neighbours, pb.weight_l, pb.surface, pb.source, pb.c, settings, p);
+  EXPECT_TRUE(again.converged);
+  EXPECT_EQ(again.iterations, 0);
+  EXPECT_EQ(p, first);
+}
