@@ -41,6 +41,28 @@ struct PressureSolver::Impl {
 PressureSolver::PressureSolver() : impl_(new Impl) {}
 PressureSolver::~PressureSolver() { delete impl_; }
 
+namespace {
+
+// sum_k v[k] x[col[k]] over [lo, hi) in four partial sums, added in a fixed order. One
+// running sum makes the sweeps (each row waits on the rows before it) and the factor wait
+// on the latency of a chain of ~15 additions per row; four chains overlap (dam break, one
+// thread: 0.94x the CPU time of one chain, same iterations).
+template <typename V>
+inline double row_dot(const V* v, const int* col, const double* x, int lo, int hi) {
+  double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+  int k = lo;
+  for (; k + 3 < hi; k += 4) {
+    s0 += v[k] * x[col[k]];
+    s1 += v[k + 1] * x[col[k + 1]];
+    s2 += v[k + 2] * x[col[k + 2]];
+    s3 += v[k + 3] * x[col[k + 3]];
+  }
+  for (; k < hi; ++k) s0 += v[k] * x[col[k]];
+  return (s0 + s1) + (s2 + s3);
+}
+
+}  // namespace
+
 // Incomplete Cholesky IC(0), L with the pattern of the lower triangle of A: row i is
 // L_ij = (A_ij - sum_{m<j} L_im L_jm) / L_jj. Row i's finished entries sit in a dense
 // scratch row, so the inner sum runs over row j alone with no search or branch. A is an
@@ -63,8 +85,7 @@ bool PressureSolver::Impl::factor_ic0() {
     double dsum = value[di];
     for (int k = lo; k < di; ++k) {
       const int j = inner[k];
-      double s = value[k];
-      for (int m = outer[j]; m < diag_at[static_cast<std::size_t>(j)]; ++m) s -= fv[m] * row[inner[m]];
+      const double s = value[k] - row_dot(fv, inner, row, outer[j], diag_at[static_cast<std::size_t>(j)]);
       const auto l = static_cast<float>(s * inv_diag[static_cast<std::size_t>(j)]);
       fv[k] = l;
       row[j] = l;
@@ -92,16 +113,8 @@ void PressureSolver::Impl::apply(const double* in, double* out) const {
   const int* inner = a.innerIndexPtr();
   const int* dpos = diag_at.data();
   const float* fv = f.data();
-  for (int i = 0; i < n; ++i) {
-    double s = in[i];
-    for (int k = outer[i]; k < dpos[i]; ++k) s -= fv[k] * out[inner[k]];
-    out[i] = s * id[i];
-  }
-  for (int i = n - 1; i >= 0; --i) {
-    double s = out[i];
-    for (int k = dpos[i] + 1; k < outer[i + 1]; ++k) s -= fv[k] * out[inner[k]];
-    out[i] = s * id[i];
-  }
+  for (int i = 0; i < n; ++i) out[i] = (in[i] - row_dot(fv, inner, out, outer[i], dpos[i])) * id[i];
+  for (int i = n - 1; i >= 0; --i) out[i] = (out[i] - row_dot(fv, inner, out, dpos[i] + 1, outer[i + 1])) * id[i];
 }
 
 namespace {
@@ -113,8 +126,7 @@ double multiply(const RowMatrix& a, int n, const double* d, double* q) {
   const double* v = a.valuePtr();
   double dq = 0.0;
   for (int i = 0; i < n; ++i) {
-    double s = 0.0;
-    for (int k = outer[i]; k < outer[i + 1]; ++k) s += v[k] * d[inner[k]];
+    const double s = row_dot(v, inner, d, outer[i], outer[i + 1]);
     q[i] = s;
     dq += d[i] * s;
   }
