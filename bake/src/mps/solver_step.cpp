@@ -341,23 +341,24 @@ void Solver::correct_velocity(double dt) {
     const std::size_t i = u(ii);
     dvx_[i] = dvy_[i] = 0.0;
     if (p.type[i] != ParticleType::fluid) continue;
-    // One pass: sum (p_j - pmin) e_j = sum p_j e_j - pmin sum e_j, over the pairs inside
-    // re_density, whose minimum is pmin (Koshizuka et al. 1998). Dummy neighbours do not
-    // count: their e is masked to 0, and p_i stands in for their pressure in the minimum.
+    // pmin: the minimum over p_i and the non-dummy pairs inside re_density (Koshizuka et
+    // al. 1998); p_i stands in for a dummy, so the minimum has no branch.
     const double pi = p.p[i];
-    double pmin = pi, gx = 0.0, gy = 0.0, sx = 0.0, sy = 0.0, cxx = 0.0, cxy = 0.0, cyy = 0.0;
     const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
+    double pmin = pi;
     for (std::size_t k = begin; k < end; ++k) {
       const auto j = static_cast<std::size_t>(inner_j_[k]);
-      const bool solid = p.type[j] != ParticleType::dummy;
-      const double mask = solid ? 1.0 : 0.0;
-      const double ex = mask * inner_gx_[k], ey = mask * inner_gy_[k];  // r w / r^2
-      const double pj = p.p[j];
-      pmin = std::min(pmin, solid ? pj : pi);
-      gx += pj * ex;
-      gy += pj * ey;
-      sx += ex;
-      sy += ey;
+      pmin = std::min(pmin, p.type[j] != ParticleType::dummy ? p.p[j] : pi);
+    }
+    // sum (p_j - pmin) e_j over the same pairs, dummies masked out (e = r w / r^2); not
+    // sum p_j e_j - pmin sum e_j, which cancels two large sums.
+    double gx = 0.0, gy = 0.0, cxx = 0.0, cxy = 0.0, cyy = 0.0;
+    for (std::size_t k = begin; k < end; ++k) {
+      const auto j = static_cast<std::size_t>(inner_j_[k]);
+      const double mask = p.type[j] != ParticleType::dummy ? 1.0 : 0.0;
+      const double ex = mask * inner_gx_[k], ey = mask * inner_gy_[k];
+      gx += (p.p[j] - pmin) * ex;
+      gy += (p.p[j] - pmin) * ey;
       if (corrected) {
         const double dx = inner_dx_[k], dy = inner_dy_[k];  // the list's build positions are these
         cxx += ex * dx;  // w dx dx / r^2
@@ -365,8 +366,6 @@ void Solver::correct_velocity(double dt) {
         cyy += ey * dy;
       }
     }
-    gx -= pmin * sx;
-    gy -= pmin * sy;
     double mxx = kDim, mxy = 0.0, myy = kDim;  // C^-1, d I in a full lattice
     const double det = (cxx * cyy - cxy * cxy) / (n0 * n0);
     if (corrected && det >= kMinDet) {
