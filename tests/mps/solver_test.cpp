@@ -56,8 +56,36 @@ TEST(MpsSolver, BadSettingsAreErrors) {
   settings = {};
   settings.surface_beta = 1.5;
   EXPECT_FALSE(mps::Solver::create(settings, p).ok());
+  settings = {};
+  settings.surface_sheet = 1.5;
+  EXPECT_FALSE(mps::Solver::create(settings, p).ok());
   p.x[0] = std::numeric_limits<double>::quiet_NaN();
   EXPECT_FALSE(mps::Solver::create(mps::SolverSettings{}, p).ok());
+}
+
+// Free-surface fluid particles of a free rows x 30 lattice block at rest (no walls).
+int surface_count(int rows, double sheet) {
+  mps::Particles p;
+  for (int r = 0; r < rows; ++r)
+    for (int c = 0; c < 30; ++c) p.push(ParticleType::fluid, 0.01 * c, 0.01 * r);
+  mps::SolverSettings settings;
+  settings.surface_sheet = sheet;
+  auto s = mps::Solver::create(settings, p);
+  EXPECT_TRUE(s.ok()) << s.status().message();
+  return s.ok() ? s.value()->last_step().surface_particles : -1;
+}
+
+// The sheet rule (issues 3, 4): the middle row of a three-row sheet has n = 0.985 n0, over
+// beta, but 6 of its 10 neighbours are on the free surface. At surface_sheet 0.5 it joins
+// the free surface; at the default 0.75 it stays in the pressure equation but for the
+// second particle from each end (7 of 9 free), and the second row of a thick block (3 of
+// its 11 neighbours free), whose pressure holds the surface row up, stays in it too.
+TEST(MpsSolver, SheetRuleTakesThinSheetsNotTheSecondRow) {
+  const int off3 = surface_count(3, 0.0);
+  EXPECT_LT(off3, 3 * 30);  // the middle row, away from the ends, is not free surface by n
+  EXPECT_EQ(surface_count(3, 0.5), 3 * 30);
+  EXPECT_EQ(surface_count(3, 0.75), off3 + 2);
+  EXPECT_EQ(surface_count(6, mps::SolverSettings{}.surface_sheet), surface_count(6, 0.0));
 }
 
 TEST(MpsSolver, SingleFluidParticleFalls) {

@@ -25,6 +25,7 @@ Status validate(const SolverSettings& s, const Particles& p, std::size_t motions
   if (!(s.re_laplacian > 1.0 && s.re_laplacian <= 5.0)) return bad("re_laplacian must be in (1, 5] l0");
   if (!(s.surface_beta > 0.0 && s.surface_beta < 1.0)) return bad("surface_beta must be in (0, 1)");
   if (!(s.surface_neighbours >= 0.0 && s.surface_neighbours < 1.0)) return bad("surface_neighbours must be in [0, 1)");
+  if (!(s.surface_sheet >= 0.0 && s.surface_sheet <= 1.0)) return bad("surface_sheet must be in [0, 1]");
   if (!(s.relaxation >= 0.0 && s.relaxation <= 1.0)) return bad("relaxation must be in [0, 1]");
   if (!(s.tolerance > 0.0 && s.tolerance < 1.0)) return bad("tolerance must be in (0, 1)");
   if (s.max_iterations < 1) return bad("max_iterations must be >= 1");
@@ -66,6 +67,7 @@ Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<
   n_start_.assign(n, 0.0);
   near_.assign(n, 0);
   surface_.assign(n, 0);
+  sheet_.assign(n, 0);
   fluid_count_ = particles_.count(ParticleType::fluid);
   reorder();
   pair_geometry();

@@ -238,17 +238,43 @@ void Solver::number_density() {
 }
 
 // Free surface: n* < beta n0, or fewer neighbours (inside re_density) than the given
-// fraction of a full lattice's. Dummy particles are never part of the equation.
+// fraction of a full lattice's; then the sheet rule. Dummy particles are never part of the
+// equation.
 void Solver::mark_free_surface() {
   const Particles& p = particles_;
+  const Index n = static_cast<Index>(p.size());
   const double limit = settings_.surface_beta * lattice_.n0_density;
   const double min_count = settings_.surface_neighbours * lattice_.neighbours_density;
-  int count = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const bool surface = p.type[i] == ParticleType::dummy || p.n[i] < limit || double(near_[i]) < min_count;
     surface_[i] = surface ? 1 : 0;
-    if (surface && p.type[i] == ParticleType::fluid) ++count;
   }
+  // Sheet rule: a particle whose neighbours are mostly free surface sits in a jet, sheet or
+  // droplet one or two particles thick. Its n* reaches beta n0 only when a neighbour comes
+  // close, and the PPE, pinned to p = 0 a spacing away, then stops that approach in one step
+  // with a pressure spike whose gradient throws the free neighbours out at several m/s
+  // (issues 3 and 4). On the free surface its close approaches meet the collision model.
+  if (settings_.surface_sheet > 0.0) {
+#pragma omp parallel for schedule(static)
+    for (Index ii = 0; ii < n; ++ii) {
+      const std::size_t i = u(ii);
+      sheet_[i] = 0;
+      if (surface_[i] != 0) continue;
+      int near = 0, on_surface = 0;
+      const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
+      for (std::size_t k = begin; k < end; ++k) {  // the pairs inside re_density
+        const auto j = static_cast<std::size_t>(inner_j_[k]);
+        if (p.type[j] == ParticleType::dummy) continue;
+        ++near;
+        on_surface += surface_[j];
+      }
+      sheet_[i] = on_surface >= settings_.surface_sheet * near ? 1 : 0;
+    }
+    for (std::size_t i = 0; i < p.size(); ++i) surface_[i] = static_cast<std::uint8_t>(surface_[i] | sheet_[i]);
+  }
+  int count = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (surface_[i] != 0 && p.type[i] == ParticleType::fluid) ++count;
   last_.surface_particles = count;
 }
 

@@ -224,6 +224,7 @@ Scene read_scene(const toml::table& root, const std::string& file) {
   m.re_laplacian = sol.number("re_laplacian", m.re_laplacian, 1.5, 4.0);
   m.surface_beta = sol.number("surface_beta", m.surface_beta, 0.5, 0.999);
   m.surface_neighbours = sol.number("surface_neighbours", m.surface_neighbours, 0.0, 0.99);
+  m.surface_sheet = sol.number("surface_sheet", m.surface_sheet, 0.0, 1.0);
   m.collision_distance = sol.number("collision_distance", m.collision_distance, 0.0, 0.99);
   m.restitution = sol.number("restitution", m.restitution, 0.0, 1.0);
   m.reorder_interval = sol.integer("reorder_interval", m.reorder_interval, 0, 1000000);

@@ -94,6 +94,7 @@ class Solver {
   std::vector<double> inner_gx_, inner_gy_, inner_dx_, inner_dy_;
   std::vector<double> list_x_, list_y_;  // positions the neighbour list was built at
   std::vector<std::uint8_t> surface_;
+  std::vector<std::uint8_t> sheet_;  // scratch of the sheet rule in mark_free_surface
   std::vector<std::int32_t> order_;
   std::size_t fluid_count_ = 0;
   double time_ = 0.0;

@@ -34,6 +34,14 @@ struct SolverSettings {
   double re_laplacian = 3.1;   // influence radius for the Laplacian [l0]
   double surface_beta = 0.97;  // free surface where n* < beta n0
   double surface_neighbours = 0.0;  // also free surface where the neighbour count < this x lattice count
+  // Also free surface where at least this fraction of the neighbours inside re_density
+  // (dummies aside) are free surface: a jet, sheet or droplet one or two particles thick
+  // (0 = off). Without it such a particle, once a close approach lifts its n* over beta n0,
+  // gets a one-step pressure spike from the PPE (20-70 kPa at the beach's plunge point) that
+  // throws its free neighbours out at up to 6 m/s. 0.75: the beach without a lid bakes
+  // through (largest kick 2.9 m/s); 0.6 takes so much of the surface layer off the pressure
+  // equation that it sinks and compresses, and the kicks grow.
+  double surface_sheet = 0.75;
   SourceTerm source = SourceTerm::mixed;
   GradientModel gradient = GradientModel::corrected;
   // gamma of the number-density part (mixed: over dt_max; standard: 0.2 typical). Mixed 0.05:
