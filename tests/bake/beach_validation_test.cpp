@@ -1,6 +1,6 @@
-// The default beach, baked as shipped: its waves overturn on the slope near the break point
-// (and should nowhere on the flat bed: see the disabled test), and its splash candidates are
-// spray, not the surface row.
+// The default beach, baked as shipped (no lid over the tank): its waves overturn on the slope
+// near the break point and nowhere over the flat bed, and its splash candidates are spray,
+// not the surface row.
 // About a minute of CPU (11,000 solver steps).
 #include <gtest/gtest.h>
 
@@ -37,7 +37,7 @@ const BakedBeach& baked_beach() {
 }
 
 // Every recorded frame scanned for overturning, over the flat bed and on the slope.
-void survey_overturning(bool assert_flat_bed) {
+void survey_overturning() {
   const BakedBeach& baked = baked_beach();
   ASSERT_TRUE(baked.status.ok()) << baked.status.message();
   const Scene& s = baked.scene;
@@ -67,7 +67,7 @@ void survey_overturning(bool assert_flat_bed) {
   for (const RecordedFrame& f : rec.frames) {
     if (const Overturn o = find_overturn(f.outline, flat); o.overturns()) {
       ++on_flat;
-      if (assert_flat_bed) ADD_FAILURE() << "an overturn over the flat bed at t = " << f.time << " s: pocket " << o.gap
+      ADD_FAILURE() << "an overturn over the flat bed at t = " << f.time << " s: pocket " << o.gap
                     << " m at x = " << o.x << " m, lip " << o.lip << " m";
     }
     const Overturn o = find_overturn(f.outline, beach);
@@ -83,10 +83,9 @@ void survey_overturning(bool assert_flat_bed) {
       "zero, t = %.3f s\n",
       on_slope, rec.frames.size(), periods.size(), on_flat, tallest.gap, tallest.x, slope.x.front(),
       shoreline, tallest.lip, tallest_time);
-  if (assert_flat_bed) {
-    EXPECT_EQ(on_flat, 0u);
-    return;
-  }
+  // An ejected particle landing back on a crest over the flat bed made a hook there (issues
+  // 3 and 4: 5 of 721 frames before the sheet rule of the free-surface check).
+  EXPECT_EQ(on_flat, 0u);
   // The recording spans five periods; every breaking wave should curl, allow two to miss.
   EXPECT_GE(periods.size(), 3u);
   EXPECT_GE(tallest.x, beach.x_min);
@@ -94,15 +93,9 @@ void survey_overturning(bool assert_flat_bed) {
   EXPECT_GT(tallest.lip, depth);  // the lip is a crest above the still water
 }
 
-// Disabled, a known defect (issues 3 and 4): the solver still throws a particle up now and
-// then; where it lands back on a crest over the flat bed, perched 1.3 l0 above the surface
-// and still linked to the water body, the outline has a hook with a pocket of 1-1.5 l0 (5 of
-// 721 recorded frames at commit 5808f11). Run it with --gtest_also_run_disabled_tests.
-TEST(BeachValidation, DISABLED_NeverOverturnsOverTheFlatBed) { survey_overturning(true); }
-
-// One test for both checks: ctest runs each test in its own process, each would bake anew.
-TEST(BeachValidation, OverturnsOnTheSlopeAndSplashIsSpray) {
-  survey_overturning(false);
+// One test for all the checks: ctest runs each test in its own process, each would bake anew.
+TEST(BeachValidation, OverturnsOnTheSlopeNeverOverTheFlatBedAndSplashIsSpray) {
+  survey_overturning();
   const BakedBeach& baked = baked_beach();
   ASSERT_TRUE(baked.status.ok()) << baked.status.message();
   const Scene& s = baked.scene;

@@ -95,7 +95,7 @@ TEST(WharfScene, StandingWaveAtTheWallOvertopsTheDeck) {
   ASSERT_TRUE(loaded.ok()) << loaded.status().message();
   const Scene& s = loaded.value();
   ASSERT_TRUE(s.wavemaker.has_value());
-  // The wharf is the obstacle standing on the bed (the other is the lid at the top).
+  // The wharf is the obstacle standing on the bed.
   const Box* wharf = nullptr;
   for (const Box& b : s.obstacles)
     if (b.y_min == 0.0) wharf = &b;
