@@ -40,7 +40,9 @@ struct SolverSettings {
   // gets a one-step pressure spike from the PPE (20-70 kPa at the beach's plunge point) that
   // throws its free neighbours out at up to 6 m/s. 0.75: the beach without a lid bakes
   // through (largest kick 2.9 m/s); 0.6 takes so much of the surface layer off the pressure
-  // equation that it sinks and compresses, and the kicks grow.
+  // equation that it sinks and compresses, and the kicks grow. Not caught: the two or three
+  // particles at the core of a droplet (3 of 5 neighbours free), which still push each other
+  // apart through pmin (the wharf without a lid: kicks up to 4.6 m/s, it bakes through).
   double surface_sheet = 0.75;
   SourceTerm source = SourceTerm::mixed;
   GradientModel gradient = GradientModel::corrected;
