@@ -1,7 +1,7 @@
 // The default beach, baked as shipped (no lid over the tank): its waves overturn on the slope
 // near the break point and nowhere over the flat bed, and its splash candidates are spray,
 // not the surface row.
-// About a minute of CPU (11,000 solver steps).
+// About half a minute of CPU (11,000 solver steps).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -13,36 +13,9 @@
 namespace breakwave::bake {
 namespace {
 
-// The default beach baked once for all the tests here (about a minute of CPU).
-struct BakedBeach {
-  Status status = Status::Ok();
-  Scene scene;
-  Recording recording;
-};
-
-const BakedBeach& baked_beach() {
-  static const BakedBeach beach = [] {
-    BakedBeach b;
-    BakeSettings settings;
-    auto scene = load_baked_scene(std::string(BREAKWAVE_SOURCE_DIR) + "/data/scenes/beach.toml",
-                                  Preset::standard, {}, &settings.bake_settings);
-    if (!scene.ok()) return b.status = scene.status(), b;
-    b.scene = scene.value();
-    auto baked = run_bake(b.scene, settings);
-    if (!baked.ok()) return b.status = baked.status(), b;
-    b.recording = baked.value().recording;
-    return b;
-  }();
-  return beach;
-}
-
 // Every recorded frame scanned for overturning, over the flat bed and on the slope.
-void survey_overturning() {
-  const BakedBeach& baked = baked_beach();
-  ASSERT_TRUE(baked.status.ok()) << baked.status.message();
-  const Scene& s = baked.scene;
+void survey_overturning(const Scene& s, const Recording& rec) {
   ASSERT_FALSE(s.slopes.empty());
-  const Recording& rec = baked.recording;
   ASSERT_GT(rec.frames.size(), 500u);
 
   // The flat bed ends at the slope's toe; the slope meets the still water at the shoreline.
@@ -95,11 +68,15 @@ void survey_overturning() {
 
 // One test for all the checks: ctest runs each test in its own process, each would bake anew.
 TEST(BeachValidation, OverturnsOnTheSlopeNeverOverTheFlatBedAndSplashIsSpray) {
-  survey_overturning();
-  const BakedBeach& baked = baked_beach();
-  ASSERT_TRUE(baked.status.ok()) << baked.status.message();
-  const Scene& s = baked.scene;
-  const Recording& rec = baked.recording;
+  BakeSettings settings;
+  auto scene = load_baked_scene(std::string(BREAKWAVE_SOURCE_DIR) + "/data/scenes/beach.toml",
+                                Preset::standard, {}, &settings.bake_settings);
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  const Scene& s = scene.value();
+  auto baked = run_bake(s, settings);
+  ASSERT_TRUE(baked.ok()) << baked.status().message();
+  const Recording& rec = baked.value().recording;
+  survey_overturning(s, rec);
   // Splash candidates: spray, not the free-surface row (about width / l0 particles), of
   // which an n/n0 < 0.8 test alone takes about half (90 per frame).
   double candidates = 0;

@@ -114,8 +114,7 @@ Status Solver::check_state() const {
 }
 
 void Solver::reorder() {
-  const double radius = std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0;
-  grid_.cell_order(particles_.x, particles_.y, radius, order_);
+  grid_.cell_order(particles_.x, particles_.y, list_radius(), order_);
   auto permute = [&](auto& v) {
     auto copy = v;
     for (std::size_t k = 0; k < order_.size(); ++k) v[k] = copy[static_cast<std::size_t>(order_[k])];
@@ -136,18 +135,22 @@ void Solver::reorder() {
   build_list();
 }
 
-// The list of all pairs closer than the larger influence radius, at the present positions,
-// which are kept so that list_is_stale() can bound how far the particles have moved since.
+// The neighbour list holds every pair closer than the larger influence radius.
+double Solver::list_radius() const { return std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0; }
+
+// The list at the present positions, which are kept so that list_is_stale() can bound how
+// far the particles have moved since.
 void Solver::build_list() {
-  const double radius = std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0;
-  grid_.build(particles_.x, particles_.y, radius, neighbours_);
+  grid_.build(particles_.x, particles_.y, list_radius(), neighbours_);
   list_x_ = particles_.x;  // same length every time: no allocation after the first
   list_y_ = particles_.y;
 }
 
-// A pair closer than radius - margin now was inside the list's radius when it was built,
-// unless the two have moved by margin together: 2 max|x - x_built| >= margin.
-bool Solver::list_is_stale(double margin) const {
+// Whether the list may miss a pair closer than range now. Such a pair was inside the list's
+// radius when it was built unless the two have moved apart from their build positions by
+// the margin radius - range together: 2 max|x - x_built| >= margin.
+bool Solver::list_is_stale(double range) const {
+  const double margin = list_radius() - range;
   double d2 = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     const double dx = particles_.x[i] - list_x_[i], dy = particles_.y[i] - list_y_[i];

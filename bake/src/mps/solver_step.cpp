@@ -19,17 +19,16 @@ inline std::size_t u(Index i) { return static_cast<std::size_t>(i); }
 
 Status Solver::step() {
   const double dt = choose_dt();
-  const double radius = std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0;
   if (settings_.reorder_interval > 0 && step_count_ > 0 && step_count_ % settings_.reorder_interval == 0) reorder();
   // The list from the last step's post-collision positions serves the start of this step
   // (n^k and viscosity) and the collision; then one list at the post-collision positions
   // serves number density, Poisson equation and gradient. Each use checks that the
   // particles have not moved far enough since the build to bring a new pair into its range.
-  if (list_is_stale(radius - settings_.re_density * settings_.l0)) build_list();
+  if (list_is_stale(settings_.re_density * settings_.l0)) build_list();
   start_of_step_pairs();
   explicit_forces(dt);
   move_walls(time_ + dt);
-  if (list_is_stale(radius - settings_.collision_distance * settings_.l0)) build_list();
+  if (list_is_stale(settings_.collision_distance * settings_.l0)) build_list();
   last_ = StepStats{};
   last_.dt = dt;
   last_.collisions = collide(dt);

@@ -61,7 +61,8 @@ class Solver {
   void move_walls(double t_next);
   void start_of_step_pairs();
   void explicit_forces(double dt);
-  bool list_is_stale(double margin) const;
+  double list_radius() const;
+  bool list_is_stale(double range) const;
   void build_list();
   int collide(double dt);
   void pair_geometry();
