@@ -1,12 +1,16 @@
 // The pressure Poisson solve on a lattice block: the returned pressure meets the tolerance
 // on the true residual of A p = b (A rebuilt here from its definition, not from the
-// solver's matrix), free-surface and dummy particles get p = 0, and a warm start from the
-// solution needs no iteration.
+// solver's matrix), free-surface and dummy particles get p = 0, a warm start from the
+// solution needs no iteration, and one, two or three threads give the same bits.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
 #include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "breakwave/bake/mps/kernel.hpp"
 #include "breakwave/bake/mps/neighbour_grid.hpp"
@@ -124,3 +128,41 @@ TEST(MpsPressureSolver, WarmStartFromSolutionNeedsNoIteration) {
   EXPECT_EQ(again.iterations, 0);
   EXPECT_EQ(p, first);
 }
+
+#ifdef _OPENMP
+// The two-thread PCG (A z formed behind the back sweep on the second thread) must give the
+// one-thread pressure bit for bit, and with it the same iterations, for both preconditioners
+// and also when it runs to max_iterations without converging.
+TEST(MpsPressureSolver, ResultDoesNotDependOnThreadCount) {
+  const Problem pb;
+  const int saved = omp_get_max_threads();
+  for (const Preconditioner pc : {Preconditioner::incomplete_cholesky, Preconditioner::jacobi}) {
+    for (const int max_iterations : {2000, 3}) {
+      SolverSettings settings;
+      settings.tolerance = 1e-10;
+      settings.preconditioner = pc;
+      settings.max_iterations = max_iterations;
+      std::vector<double> p[3];
+      PoissonResult res[3];
+      for (int t = 0; t < 3; ++t) {
+        omp_set_num_threads(t + 1);
+        PressureSolver solver;
+        p[t].assign(pb.particles.size(), 0.0);
+        res[t] = solver.solve(pb.particles, pb.neighbours, pb.weight_l, pb.surface, pb.source, pb.c, settings, p[t]);
+        // A second solve from the first one's pressure (the warm start of the next step).
+        std::vector<double> b2 = pb.source;
+        for (double& v : b2) v *= 1.1;
+        res[t] = solver.solve(pb.particles, pb.neighbours, pb.weight_l, pb.surface, b2, pb.c, settings, p[t]);
+      }
+      omp_set_num_threads(saved);
+      EXPECT_EQ(res[0].converged, max_iterations == 2000);
+      for (int t = 1; t < 3; ++t) {
+        EXPECT_EQ(res[t].iterations, res[0].iterations);
+        EXPECT_EQ(res[t].converged, res[0].converged);
+        EXPECT_EQ(res[t].error, res[0].error);
+        ASSERT_EQ(p[t], p[0]) << (t + 1) << " threads";
+      }
+    }
+  }
+}
+#endif
