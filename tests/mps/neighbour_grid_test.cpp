@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #ifdef _OPENMP
@@ -42,6 +43,33 @@ TEST(MpsNeighbourGrid, MatchesBruteForce) {
       }
     }
     for (auto& v : x) v += 0.001;
+  }
+}
+
+// Half-radius cells cut each row of cells to the circle's chord. On a lattice whose points
+// lie on the cell boundaries, with the radius just over and just under a lattice distance
+// (pairs exactly on the edge of the chord), the list must still be the brute-force one.
+TEST(MpsNeighbourGrid, ChordCutKeepsPairsOnCellBoundaries) {
+  for (const double radius : {0.02 + 1e-12, 0.02 - 1e-12, std::sqrt(0.0002) + 1e-12, std::hypot(0.02, 0.01) + 1e-12}) {
+    std::vector<double> x, y;
+    for (int j = 0; j < 12; ++j)
+      for (int i = 0; i < 15; ++i) {
+        x.push_back(0.01 * i);
+        y.push_back(0.01 * j);
+      }
+    NeighbourGrid grid;
+    NeighbourList list;
+    grid.build(x, y, radius, list);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      std::vector<int> got(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
+      std::vector<int> want;
+      for (std::size_t j = 0; j < x.size(); ++j)
+        if (j != i && (x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]) < radius * radius)
+          want.push_back(static_cast<int>(j));
+      std::sort(got.begin(), got.end());
+      ASSERT_EQ(got, want) << "particle " << i << ", radius " << radius;
+    }
+    EXPECT_GT(list.index.size(), 4 * x.size());
   }
 }
 

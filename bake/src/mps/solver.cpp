@@ -67,10 +67,9 @@ Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<
   n_start_.assign(n, 0.0);
   near_.assign(n, 0);
   surface_.assign(n, 0);
-  sheet_.assign(n, 0);
+  by_density_.assign(n, 0);
   fluid_count_ = particles_.count(ParticleType::fluid);
   reorder();
-  pair_geometry();
   number_density();
   mark_free_surface();
 }

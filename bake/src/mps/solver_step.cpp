@@ -33,9 +33,7 @@ Status Solver::step() {
   last_.dt = dt;
   last_.collisions = collide(dt);
   build_list();
-  pair_geometry();
   number_density();
-  mark_free_surface();
   if (Status s = solve_pressure(dt); !s.ok()) return s;
   correct_velocity(dt);
   double vmax2 = 0.0;
@@ -63,8 +61,9 @@ void Solver::move_walls(double t_next) {
 
 // One pass over the pairs at the start-of-step positions: the number density n^k for the
 // density term of the mixed source (rows with a pressure equation), and the viscosity term (Laplacian model, eq. (3)) of
-// the fluid, kept in ax_, ay_. One sqrt and one division per pair, and branch-free weights:
-// about half of the listed pairs lie outside re_density, a branch there mispredicts.
+// the fluid, kept in ax_, ay_. One sqrt and one division per pair (with SSE2 two pairs at a
+// time), and branch-free weights: about half of the listed pairs lie outside re_density, a
+// branch there mispredicts.
 void Solver::start_of_step_pairs() {
   const Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
@@ -79,17 +78,37 @@ void Solver::start_of_step_pairs() {
     // Dummy particles have no pressure equation, so nothing reads their n^k.
     if (!viscous && !(mixed && p.type[i] != ParticleType::dummy)) continue;
     double sum = 0.0, lx = 0.0, ly = 0.0;
-    for (std::int32_t k = neighbours_.offset[i]; k < neighbours_.offset[i + 1]; ++k) {
-      const auto j = static_cast<std::size_t>(neighbours_.index[u(k)]);
-      const double inv_r = inverse_distance(p.x[j] - p.x[i], p.y[j] - p.y[i]);
-      sum += weight_inverse(inv_r, rn);
-      if (viscous) {
+    const double xi = p.x[i], yi = p.y[i], vxi = p.vx[i], vyi = p.vy[i];
+    auto k = u(neighbours_.offset[i]);
+    const auto end = u(neighbours_.offset[i + 1]);
+#if defined(__SSE2__)
+    // Two pairs at a time; the sums still run in list order.
+    for (; k + 2 <= end; k += 2) {
+      const auto j0 = static_cast<std::size_t>(neighbours_.index[k]), j1 = static_cast<std::size_t>(neighbours_.index[k + 1]);
+      const __m128d inv_r = inverse_distance(_mm_set_pd(p.x[j1] - xi, p.x[j0] - xi), _mm_set_pd(p.y[j1] - yi, p.y[j0] - yi));
+      alignas(16) double wn[2], wl[2];
+      _mm_store_pd(wn, weight_inverse(inv_r, rn));
+      _mm_store_pd(wl, weight_inverse(inv_r, rl));
+      const std::size_t j[2] = {j0, j1};
+      for (int l = 0; l < 2; ++l) {
+        sum += wn[l];
         // Dummy particles carry no velocity of their own into the viscosity.
-        const double w = p.type[j] == ParticleType::dummy ? 0.0 : weight_inverse(inv_r, rl);
-        lx += (p.vx[j] - p.vx[i]) * w;
-        ly += (p.vy[j] - p.vy[i]) * w;
+        const double w = p.type[j[l]] == ParticleType::dummy ? 0.0 : wl[l];
+        lx += (p.vx[j[l]] - vxi) * w;
+        ly += (p.vy[j[l]] - vyi) * w;
       }
     }
+#endif
+    for (; k < end; ++k) {
+      const auto j = static_cast<std::size_t>(neighbours_.index[k]);
+      const double inv_r = inverse_distance(p.x[j] - xi, p.y[j] - yi);
+      sum += weight_inverse(inv_r, rn);
+      const double w = p.type[j] == ParticleType::dummy ? 0.0 : weight_inverse(inv_r, rl);
+      lx += (p.vx[j] - vxi) * w;
+      ly += (p.vy[j] - vyi) * w;
+    }
+    // Only the fluid is viscous; the sums above are branch-free for every particle.
+    if (!viscous) lx = ly = 0.0;
     n_start_[i] = sum;
     ax_[i] = c * lx;
     ay_[i] = c * ly;
@@ -148,132 +167,107 @@ int Solver::collide(double dt) {
   return hits;
 }
 
-// Weights and gradient vectors of pairs [begin, end) from the list's contiguous dx, dy.
-// With SSE2 two pairs at a time (GCC does not vectorise the scalar loop: sqrt may set errno
-// and a division under r > 0 may trap); the operations are the scalar ones, IEEE-exact in
-// either lane, so a pair's values do not depend on where a block starts.
-void Solver::pair_block(std::size_t begin, std::size_t end) {
-  const double rn = settings_.re_density * settings_.l0, rl = settings_.re_laplacian * settings_.l0;
-  const double* dx = neighbours_.dx.data();
-  const double* dy = neighbours_.dy.data();
-  double* wn_out = pair_wn_.data();
-  double* wl_out = pair_wl_.data();
-  double* gx_out = pair_gx_.data();
-  double* gy_out = pair_gy_.data();
-  std::size_t k = begin;
-#if defined(__SSE2__)
-  const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), tiny = _mm_set1_pd(1e-300);
-  const __m128d vrn = _mm_set1_pd(rn), vrl = _mm_set1_pd(rl);
-  for (; k + 2 <= end; k += 2) {
-    const __m128d ex = _mm_loadu_pd(dx + k), ey = _mm_loadu_pd(dy + k);
-    const __m128d r2 = _mm_add_pd(_mm_mul_pd(ex, ex), _mm_mul_pd(ey, ey));
-    // 1/r, and 0 where r = 0 (as inverse_distance): the max keeps the division finite.
-    const __m128d inv_r = _mm_and_pd(_mm_div_pd(one, _mm_sqrt_pd(_mm_max_pd(r2, tiny))), _mm_cmpgt_pd(r2, zero));
-    const __m128d wn = _mm_max_pd(_mm_sub_pd(_mm_mul_pd(vrn, inv_r), one), zero);
-    const __m128d wl = _mm_max_pd(_mm_sub_pd(_mm_mul_pd(vrl, inv_r), one), zero);
-    const __m128d g = _mm_mul_pd(_mm_mul_pd(wn, inv_r), inv_r);  // w / r^2
-    _mm_storeu_pd(wn_out + k, wn);
-    _mm_storeu_pd(wl_out + k, wl);
-    _mm_storeu_pd(gx_out + k, _mm_mul_pd(ex, g));
-    _mm_storeu_pd(gy_out + k, _mm_mul_pd(ey, g));
-  }
-#endif
-  for (; k < end; ++k) {
-    const double inv_r = inverse_distance(dx[k], dy[k]);
-    const double wn = weight_inverse(inv_r, rn);
-    const double g = wn * inv_r * inv_r;  // w / r^2
-    wn_out[k] = wn;
-    wl_out[k] = weight_inverse(inv_r, rl);
-    gx_out[k] = dx[k] * g;
-    gy_out[k] = dy[k] * g;
-  }
-}
-
-// Weights and gradient vectors of every neighbour pair, once per step after the collision,
-// in blocks of pairs (a fixed split, so also the same values for any thread count).
-void Solver::pair_geometry() {
-  const std::size_t pairs = neighbours_.index.size();
-  pair_wn_.resize(pairs);
-  pair_wl_.resize(pairs);
-  pair_gx_.resize(pairs);
-  pair_gy_.resize(pairs);
-  constexpr std::size_t kBlock = 1024;
-  const Index blocks = static_cast<Index>((pairs + kBlock - 1) / kBlock);
-#pragma omp parallel for schedule(static)
-  for (Index b = 0; b < blocks; ++b) pair_block(u(b) * kBlock, std::min(pairs, (u(b) + 1) * kBlock));
-}
-
-// Number density n_i = sum_j w(r_ij) over every particle type (eq. (2)), the count of
-// neighbours inside re_density for the free-surface check, and the compacted inner pairs.
-// Every entry is written and only the inner ones are kept: no branch on w > 0.
+// One pass over the pairs at the post-collision positions (the list's, so its dx, dy):
+// w(re_laplacian) of every entry for the Poisson equation, the number density
+// n_i = sum_j w(r_ij) over every particle type (eq. (2)), the count of neighbours inside
+// re_density for the free-surface check, and the inner pairs (w(re_density) > 0) with their
+// gradient vectors (r_j - r_i) w / r^2, compacted at the start of i's range. Every entry is
+// written and only the inner ones are kept: no branch on w > 0. With SSE2 two entries at a
+// time, the sum still in list order, so the values are the scalar loop's. Then the
+// free-surface criteria of n and of the neighbour count.
 void Solver::number_density() {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
   const std::size_t pairs = neighbours_.index.size();
+  pair_wl_.resize(pairs);
   inner_j_.resize(pairs);
   inner_gx_.resize(pairs);
   inner_gy_.resize(pairs);
-  inner_dx_.resize(pairs);
-  inner_dy_.resize(pairs);
+  const double rn = settings_.re_density * settings_.l0, rl = settings_.re_laplacian * settings_.l0;
+  const double* dx = neighbours_.dx.data();
+  const double* dy = neighbours_.dy.data();
+  const std::int32_t* index = neighbours_.index.data();
+  double* wl_out = pair_wl_.data();
+  std::int32_t* j_out = inner_j_.data();
+  double* gx_out = inner_gx_.data();
+  double* gy_out = inner_gy_.data();
+  const double limit = settings_.surface_beta * lattice_.n0_density;
+  const double min_count = settings_.surface_neighbours * lattice_.neighbours_density;
 #pragma omp parallel for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     const auto begin = u(neighbours_.offset[i]), end = u(neighbours_.offset[i + 1]);
     double sum = 0.0;
-    std::size_t m = begin;
-    for (std::size_t k = begin; k < end; ++k) {
-      const double wn = pair_wn_[k];
+    std::size_t k = begin, m = begin;
+#if defined(__SSE2__)
+    for (; k + 2 <= end; k += 2) {
+      const __m128d ex = _mm_loadu_pd(dx + k), ey = _mm_loadu_pd(dy + k);
+      const __m128d inv_r = inverse_distance(ex, ey);
+      const __m128d wn = weight_inverse(inv_r, rn);
+      _mm_storeu_pd(wl_out + k, weight_inverse(inv_r, rl));
+      const __m128d g = _mm_mul_pd(_mm_mul_pd(wn, inv_r), inv_r);  // w / r^2
+      alignas(16) double w2[2], gx2[2], gy2[2];
+      _mm_store_pd(w2, wn);
+      _mm_store_pd(gx2, _mm_mul_pd(ex, g));
+      _mm_store_pd(gy2, _mm_mul_pd(ey, g));
+      for (int l = 0; l < 2; ++l) {
+        sum += w2[l];
+        j_out[m] = index[k + u(l)];
+        gx_out[m] = gx2[l];
+        gy_out[m] = gy2[l];
+        m += w2[l] > 0.0 ? 1 : 0;
+      }
+    }
+#endif
+    for (; k < end; ++k) {
+      const double inv_r = inverse_distance(dx[k], dy[k]);
+      const double wn = weight_inverse(inv_r, rn);
+      const double g = wn * inv_r * inv_r;  // w / r^2
+      wl_out[k] = weight_inverse(inv_r, rl);
       sum += wn;
-      inner_j_[m] = neighbours_.index[k];
-      inner_gx_[m] = pair_gx_[k];
-      inner_gy_[m] = pair_gy_[k];
-      inner_dx_[m] = neighbours_.dx[k];
-      inner_dy_[m] = neighbours_.dy[k];
+      j_out[m] = index[k];
+      gx_out[m] = dx[k] * g;
+      gy_out[m] = dy[k] * g;
       m += wn > 0.0 ? 1 : 0;
     }
     p.n[i] = sum;
     near_[i] = static_cast<std::int32_t>(m - begin);
+    by_density_[i] = p.type[i] == ParticleType::dummy || sum < limit || double(near_[i]) < min_count ? 1 : 0;
   }
 }
 
 // Free surface: n* < beta n0, or fewer neighbours (inside re_density) than the given
-// fraction of a full lattice's; then the sheet rule. Dummy particles are never part of the
-// equation.
+// fraction of a full lattice's (by_density_, from number_density()); then the sheet rule.
+// Dummy particles are never part of the equation.
+// Sheet rule: a particle whose neighbours are mostly free surface sits in a jet, sheet or
+// droplet one or two particles thick. Its n* reaches beta n0 only when a neighbour comes
+// close, and the PPE, pinned to p = 0 a spacing away, then stops that approach in one step
+// with a pressure spike whose gradient throws the free neighbours out at several m/s
+// (issues 3 and 4). On the free surface its close approaches meet the collision model.
+std::uint8_t Solver::surface_flag(std::size_t i) const {
+  if (by_density_[i] != 0) return 1;
+  if (settings_.surface_sheet <= 0.0) return 0;
+  int near = 0, on_surface = 0;
+  const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
+  for (std::size_t k = begin; k < end; ++k) {  // the pairs inside re_density
+    const auto j = static_cast<std::size_t>(inner_j_[k]);
+    if (particles_.type[j] == ParticleType::dummy) continue;
+    ++near;
+    on_surface += by_density_[j];
+  }
+  return on_surface >= settings_.surface_sheet * near ? 1 : 0;
+}
+
+// The free surface alone (the step marks it in its source loop).
 void Solver::mark_free_surface() {
-  const Particles& p = particles_;
-  const Index n = static_cast<Index>(p.size());
-  const double limit = settings_.surface_beta * lattice_.n0_density;
-  const double min_count = settings_.surface_neighbours * lattice_.neighbours_density;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const bool surface = p.type[i] == ParticleType::dummy || p.n[i] < limit || double(near_[i]) < min_count;
-    surface_[i] = surface ? 1 : 0;
-  }
-  // Sheet rule: a particle whose neighbours are mostly free surface sits in a jet, sheet or
-  // droplet one or two particles thick. Its n* reaches beta n0 only when a neighbour comes
-  // close, and the PPE, pinned to p = 0 a spacing away, then stops that approach in one step
-  // with a pressure spike whose gradient throws the free neighbours out at several m/s
-  // (issues 3 and 4). On the free surface its close approaches meet the collision model.
-  if (settings_.surface_sheet > 0.0) {
-#pragma omp parallel for schedule(static)
-    for (Index ii = 0; ii < n; ++ii) {
-      const std::size_t i = u(ii);
-      sheet_[i] = 0;
-      if (surface_[i] != 0) continue;
-      int near = 0, on_surface = 0;
-      const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
-      for (std::size_t k = begin; k < end; ++k) {  // the pairs inside re_density
-        const auto j = static_cast<std::size_t>(inner_j_[k]);
-        if (p.type[j] == ParticleType::dummy) continue;
-        ++near;
-        on_surface += surface_[j];
-      }
-      sheet_[i] = on_surface >= settings_.surface_sheet * near ? 1 : 0;
-    }
-    for (std::size_t i = 0; i < p.size(); ++i) surface_[i] = static_cast<std::uint8_t>(surface_[i] | sheet_[i]);
-  }
+  const Index n = static_cast<Index>(particles_.size());
   int count = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (surface_[i] != 0 && p.type[i] == ParticleType::fluid) ++count;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (Index ii = 0; ii < n; ++ii) {
+    const std::size_t i = u(ii);
+    surface_[i] = surface_flag(i);
+    count += surface_[i] != 0 && particles_.type[i] == ParticleType::fluid ? 1 : 0;
+  }
   last_.surface_particles = count;
 }
 
@@ -284,6 +278,8 @@ void Solver::mark_free_surface() {
 // accumulated, while the divergence term already answers the compression u* would bring
 // (with n* the two count that compression twice: 3.5 % pressure RMS in the first step of
 // the hydrostatic tank at gamma = 0.05, against 0.64 % with n^k).
+// The same loop marks the free surface first: i's source needs only i's own flag, so the
+// two phases share one pass (and one fork and join of the threads).
 Status Solver::solve_pressure(double dt) {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
@@ -308,11 +304,16 @@ Status Solver::solve_pressure(double dt) {
   const double wall_gx = dt * settings_.gx, wall_gy = dt * settings_.gy;
   auto star_vx = [&](std::size_t j) { return p.vx[j] + (p.type[j] == ParticleType::wall ? wall_gx : 0.0); };
   auto star_vy = [&](std::size_t j) { return p.vy[j] + (p.type[j] == ParticleType::wall ? wall_gy : 0.0); };
-#pragma omp parallel for schedule(static)
+  int surface_count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : surface_count)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     b[i] = 0.0;
-    if (surface_[i] != 0) continue;
+    surface_[i] = surface_flag(i);
+    if (surface_[i] != 0) {
+      surface_count += p.type[i] == ParticleType::fluid ? 1 : 0;
+      continue;
+    }
     const double density = mixed ? n_start_[i] : p.n[i];
     double src = density_gamma * rho / (dt * density_time) * (density - n0) / n0;
     if (mixed) {
@@ -331,6 +332,7 @@ Status Solver::solve_pressure(double dt) {
     }
     b[i] = src;
   }
+  last_.surface_particles = surface_count;
   const double c = 2.0 * kDim / (lattice_.lambda * lattice_.n0_laplacian);
   const PoissonResult r = pressure_->solve(p, neighbours_, pair_wl_, surface_, b, c, settings_, p.p);
   last_.poisson_iterations = r.iterations;
@@ -385,7 +387,8 @@ void Solver::correct_velocity(double dt) {
       gx += (p.p[j] - pmin) * ex;
       gy += (p.p[j] - pmin) * ey;
       if (corrected) {
-        const double dx = inner_dx_[k], dy = inner_dy_[k];  // the list's build positions are these
+        // The list was built at these positions, so these are its dx, dy.
+        const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
         cxx += ex * dx;  // w dx dx / r^2
         cxy += ex * dy;
         cyy += ey * dy;

@@ -29,6 +29,21 @@ inline double weight_inverse(double inv_r, double re) {
 #endif
 }
 
+#if defined(__SSE2__)
+// The two above for two pairs at once (GCC does not vectorise the scalar loops: sqrt may set
+// errno and a division under r > 0 may trap). The lanes do the scalar operations, IEEE-exact,
+// so either lane's value is the scalar function's.
+inline __m128d inverse_distance(__m128d dx, __m128d dy) {
+  const __m128d r2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
+  // The max keeps the division finite where r = 0; the mask then gives 0 there.
+  const __m128d inv = _mm_div_pd(_mm_set1_pd(1.0), _mm_sqrt_pd(_mm_max_pd(r2, _mm_set1_pd(1e-300))));
+  return _mm_and_pd(inv, _mm_cmpgt_pd(r2, _mm_setzero_pd()));
+}
+inline __m128d weight_inverse(__m128d inv_r, double re) {
+  return _mm_max_pd(_mm_sub_pd(_mm_mul_pd(_mm_set1_pd(re), inv_r), _mm_set1_pd(1.0)), _mm_setzero_pd());
+}
+#endif
+
 // Constants of a particle inside a full square lattice of spacing l0.
 struct LatticeConstants {
   double n0_density = 0.0;    // sum of w(re_density) over the lattice neighbours

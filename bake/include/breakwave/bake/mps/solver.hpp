@@ -65,9 +65,8 @@ class Solver {
   bool list_is_stale(double range) const;
   void build_list();
   int collide(double dt);
-  void pair_geometry();
-  void pair_block(std::size_t begin, std::size_t end);
   void number_density();
+  std::uint8_t surface_flag(std::size_t i) const;
   void mark_free_surface();
   Status solve_pressure(double dt);
   void correct_velocity(double dt);
@@ -83,19 +82,19 @@ class Solver {
   NeighbourList neighbours_;
   std::unique_ptr<PressureSolver> pressure_;
   std::vector<double> ax_, ay_, dvx_, dvy_;  // scratch, sized once
-  // Per neighbour pair at the post-collision positions: w(re_density), w(re_laplacian),
-  // and (r_j - r_i) w(re_density) / r^2 for the gradient and divergence models.
-  std::vector<double> pair_wn_, pair_wl_, pair_gx_, pair_gy_;
+  // Per neighbour-list entry at the post-collision positions: w(re_laplacian).
+  std::vector<double> pair_wl_;
   std::vector<double> n_start_;  // number density at the start of the step (mixed source)
   std::vector<std::int32_t> near_;  // neighbours inside re_density (free-surface check)
   // The pairs inside re_density (w > 0), compacted at the start of each particle's range
   // of the list: entries offset[i] .. offset[i] + near_[i]. The divergence and gradient
-  // models only sum over these (about 13 of some 30 listed pairs), in list order.
+  // models only sum over these (about 13 of some 30 listed pairs), in list order, with their
+  // (r_j - r_i) w(re_density) / r^2.
   std::vector<std::int32_t> inner_j_;
-  std::vector<double> inner_gx_, inner_gy_, inner_dx_, inner_dy_;
+  std::vector<double> inner_gx_, inner_gy_;
   std::vector<double> list_x_, list_y_;  // positions the neighbour list was built at
   std::vector<std::uint8_t> surface_;
-  std::vector<std::uint8_t> sheet_;  // scratch of the sheet rule in mark_free_surface
+  std::vector<std::uint8_t> by_density_;  // free surface by n* or the neighbour count
   std::vector<std::int32_t> order_;
   std::size_t fluid_count_ = 0;
   double time_ = 0.0;
