@@ -46,10 +46,9 @@ TEST(MpsNeighbourGrid, MatchesBruteForce) {
   }
 }
 
-// Half-radius cells cut each row of cells to the circle's chord. On a lattice whose points
-// lie on the cell boundaries, with the radius just over and just under a lattice distance
-// (pairs exactly on the edge of the chord), the list must still be the brute-force one.
-TEST(MpsNeighbourGrid, ChordCutKeepsPairsOnCellBoundaries) {
+// On a lattice, with the radius just over and just under a lattice distance (pairs exactly
+// on the edge of the circle, points on cell boundaries), the list is the brute-force one.
+TEST(MpsNeighbourGrid, LatticePairsAtTheRadiusMatchBruteForce) {
   for (const double radius : {0.02 + 1e-12, 0.02 - 1e-12, std::sqrt(0.0002) + 1e-12, std::hypot(0.02, 0.01) + 1e-12}) {
     std::vector<double> x, y;
     for (int j = 0; j < 12; ++j)

@@ -13,13 +13,6 @@
 namespace breakwave::bake::mps {
 namespace {
 constexpr long kMaxCells = 1L << 24;  // guards memory when a particle has run far away
-// Cells per radius. With cells of the radius, the 3 x 3 cells around a particle hold
-// 9 r^2 of candidates for the pi r^2 of the circle; with half-radius cells and each row of
-// cells cut to the circle's chord, about 4.7 r^2.
-constexpr int kCellsPerRadius = 2;
-// In cell units: widens each row's chord past the rounding of the cell coordinates, so the
-// cut never drops a cell that holds a neighbour (the r < radius test decides, exactly).
-constexpr double kChordSlack = 1e-9;
 }
 
 void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>& y, double radius) {
@@ -34,7 +27,7 @@ void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>&
     max_y = std::max(max_y, y[i]);
   }
   if (n == 0) min_x_ = min_y_ = max_x = max_y = 0.0;
-  cell_ = radius / kCellsPerRadius;
+  cell_ = radius;
   const double span_x = (max_x - min_x_) / cell_, span_y = (max_y - min_y_) / cell_;
   nx_ = std::isfinite(span_x) ? static_cast<int>(std::min<double>(span_x, 4096.0)) + 1 : 1;
   ny_ = std::isfinite(span_y) ? static_cast<int>(std::min<double>(span_y, double(kMaxCells / nx_))) + 1 : 1;
@@ -70,27 +63,15 @@ void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>&
 std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vector<double>& y, double r2,
                                    std::size_t begin, std::size_t end, std::vector<std::int32_t>& index,
                                    std::vector<double>& dx, std::vector<double>& dy, std::int32_t* offset) const {
-  constexpr int reach = kCellsPerRadius;
   std::size_t count = 0;
   for (std::size_t i = begin; i < end; ++i) {
     const int c = cell_of_[i];
     const int cx = c % nx_, cy = c / nx_;
+    const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, nx_ - 1);
     const double xi = x[i], yi = y[i];
-    // Where i sits inside its cell, in [0, 1] (clamped for a particle mapped into the border
-    // cells, which only makes the cut below keep more).
-    const double fx = std::clamp((xi - min_x_) / cell_ - cx, 0.0, 1.0);
-    const double fy = std::clamp((yi - min_y_) / cell_ - cy, 0.0, 1.0);
     const auto self = static_cast<std::int32_t>(i);
-    for (int jy = std::max(cy - reach, 0); jy <= std::min(cy + reach, ny_ - 1); ++jy) {
-      // Vertical gap from i to the row of cells, and the half chord of the circle of the
-      // radius (reach cells) at that gap: only the row's cells the chord touches can hold a
-      // neighbour.
-      const int d = jy - cy;
-      const double gap = d > 0 ? d - fy : (d < 0 ? -d - 1 + fy : 0.0);
-      const double half = std::sqrt(std::max(double(reach * reach) - gap * gap, 0.0)) + kChordSlack;
-      const int x_lo = std::max(cx + static_cast<int>(std::floor(fx - half)), std::max(cx - reach, 0));
-      const int x_hi = std::min(cx + static_cast<int>(std::floor(fx + half)), std::min(cx + reach, nx_ - 1));
-      // The cells of one grid row are consecutive in the sorted arrays, so a row of
+    for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny_ - 1); ++jy) {
+      // The three cells of one grid row are consecutive in the sorted arrays, so a row of
       // candidates is one contiguous run, visited in the fixed cell-then-sorted order.
       const auto k0 = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(jy * nx_ + x_lo)]);
       const auto k1 = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(jy * nx_ + x_hi) + 1]);

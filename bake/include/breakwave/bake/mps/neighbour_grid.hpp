@@ -1,4 +1,4 @@
-// Cell-grid neighbour search: a uniform grid of cells of half the radius, and a flat
+// Cell-grid neighbour search: a uniform grid of cells of size `radius`, and a flat
 // (CSR) neighbour list built once per step phase.
 #pragma once
 
