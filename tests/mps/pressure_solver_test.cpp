@@ -22,8 +22,9 @@ using namespace breakwave::bake::mps;
 
 namespace {
 
-// A 16 x 12 block of fluid on a floor of one wall and two dummy rows; the top fluid row is
-// the free surface. b varies over the block so that p is not a multiple of one mode.
+// A block of fluid (16 x 12 unless told) on a floor of one wall and two dummy rows; the top
+// fluid row is the free surface. b varies over the block so that p is not a multiple of one
+// mode.
 struct Problem {
   Particles particles;
   NeighbourList neighbours;
@@ -32,10 +33,10 @@ struct Problem {
   std::vector<double> source;
   double c = 0.0;
 
-  Problem() {
+  explicit Problem(int columns = 16) {
     const double l0 = 0.01;
     for (int row = -3; row < 12; ++row)
-      for (int col = 0; col < 16; ++col) {
+      for (int col = 0; col < columns; ++col) {
         const ParticleType t = row >= 0 ? ParticleType::fluid : row == -1 ? ParticleType::wall : ParticleType::dummy;
         particles.push(t, l0 * col, l0 * row);
         surface.push_back(row == 11 ? 1 : 0);
@@ -130,13 +131,14 @@ TEST(MpsPressureSolver, WarmStartFromSolutionNeedsNoIteration) {
 }
 
 #ifdef _OPENMP
-// The two-thread PCG (A z formed behind the back sweep on the second thread) must give the
-// one-thread pressure bit for bit, and with it the same iterations, for both preconditioners
-// and also when it runs to max_iterations without converging.
+// One, two or three threads (the assembly splits its rows between them) must give the
+// same pressure bit for bit, and with it the same iterations, for both preconditioners and
+// also when the solve stops at max_iterations; the wide block has about 1200 rows.
 TEST(MpsPressureSolver, ResultDoesNotDependOnThreadCount) {
-  const Problem pb;
   const int saved = omp_get_max_threads();
+  for (const int columns : {16, 100})
   for (const Preconditioner pc : {Preconditioner::incomplete_cholesky, Preconditioner::jacobi}) {
+    const Problem pb(columns);
     for (const int max_iterations : {2000, 3}) {
       SolverSettings settings;
       settings.tolerance = 1e-10;
@@ -160,7 +162,7 @@ TEST(MpsPressureSolver, ResultDoesNotDependOnThreadCount) {
         EXPECT_EQ(res[t].iterations, res[0].iterations);
         EXPECT_EQ(res[t].converged, res[0].converged);
         EXPECT_EQ(res[t].error, res[0].error);
-        ASSERT_EQ(p[t], p[0]) << (t + 1) << " threads";
+        ASSERT_EQ(p[t], p[0]) << (t + 1) << " threads, " << columns << " columns";
       }
     }
   }

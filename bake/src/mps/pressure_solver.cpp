@@ -7,15 +7,9 @@
 
 #include <Eigen/SparseCore>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
-#include <thread>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace breakwave::bake::mps {
 
@@ -23,7 +17,7 @@ using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 struct PressureSolver::Impl {
   RowMatrix a;                  // N x N, unknowns leading; columns ascending in each row
-  Eigen::VectorXd b, x, r, z, d, q, w;  // w = A z
+  Eigen::VectorXd b, x, r, z, d, q;
   std::vector<int> row_of;      // particle -> row of a, or -1 (p = 0)
   std::vector<int> particle_of; // row -> particle
   std::vector<int> row_nnz;
@@ -39,19 +33,8 @@ struct PressureSolver::Impl {
   int rows = 0;                 // unknowns: the leading rows and columns of a
   bool ic = true;
 
-  // Flags between the two threads of the PCG, each on its own cache line.
-  struct alignas(64) Flag {
-    std::atomic<int> value{0};
-  };
-  Flag sync[4];
-
   bool factor_ic0();  // false if the pattern of A is not symmetric
-  double initial_residual();
-  double forward(double alpha, bool update);
-  double back(std::atomic<int>* progress);
-  bool multiply_behind(const std::atomic<int>* progress, const std::atomic<int>* stop);
-  double directions(double beta, bool first);
-  void update_x(double alpha);
+  void apply(const double* in, double* out) const;
   PoissonResult pcg(const SolverSettings& settings);
 };
 
@@ -117,139 +100,42 @@ bool PressureSolver::Impl::factor_ic0() {
   return true;
 }
 
+// out = M^-1 in: for IC(0) L y = in, then L^T out = y, both sweeps gathering along a row
+// of f.
+void PressureSolver::Impl::apply(const double* in, double* out) const {
+  const int n = rows;
+  const double* id = inv_diag.data();
+  if (!ic) {
+    for (int i = 0; i < n; ++i) out[i] = in[i] * id[i];
+    return;
+  }
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const int* dpos = diag_at.data();
+  const float* fv = f.data();
+  for (int i = 0; i < n; ++i) out[i] = (in[i] - row_dot(fv, inner, out, outer[i], dpos[i])) * id[i];
+  for (int i = n - 1; i >= 0; --i) out[i] = (out[i] - row_dot(fv, inner, out, dpos[i] + 1, outer[i + 1])) * id[i];
+}
+
 namespace {
 
-// Spin briefly, then give the core away: a shared machine may have descheduled the other
-// thread, and a plain spin would then burn its time slice.
-template <typename Ready>
-void wait_until(Ready ready) {
-  for (int k = 0; !ready(); ++k) {
-    if (k < 256) {
-#if defined(__x86_64__) || defined(__i386__)
-      __builtin_ia32_pause();
-#endif
-    } else {
-      std::this_thread::yield();
-    }
-  }
-}
-
-constexpr int kPublishRows = 32;  // the back sweep publishes its progress every so many rows
-
-}  // namespace
-
-// r = b - A x over the unknowns; returns |r|^2 (rows ascending).
-double PressureSolver::Impl::initial_residual() {
-  const int n = rows;
+// q = A d over the n leading rows, returns d . q.
+double multiply(const RowMatrix& a, int n, const double* d, double* q) {
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
   const double* v = a.valuePtr();
-  const double* xp = x.data();
-  double* rp = r.data();
-  double rr = 0.0;
-  for (int i = 0; i < n; ++i) {
-    rp[i] = b[i] - row_dot(v, inner, xp, outer[i], outer[i + 1]);
-    rr += rp[i] * rp[i];
-  }
-  return rr;
-}
-
-// Forward sweep of M^-1 (L y = r into z; for Jacobi z = r / A_ii), with the residual update
-// r -= alpha q of the step before fused in when `update`; returns |r|^2 (rows ascending).
-double PressureSolver::Impl::forward(double alpha, bool update) {
-  const int n = rows;
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const int* dpos = diag_at.data();
-  const float* fv = f.data();
-  const double* id = inv_diag.data();
-  const double* qp = q.data();
-  double* rp = r.data();
-  double* zp = z.data();
-  double rr = 0.0;
-  for (int i = 0; i < n; ++i) {
-    if (update) rp[i] -= alpha * qp[i];
-    rr += rp[i] * rp[i];
-    zp[i] = ic ? (rp[i] - row_dot(fv, inner, zp, outer[i], dpos[i])) * id[i] : rp[i] * id[i];
-  }
-  return rr;
-}
-
-// Back sweep L^T z = y in place, rows descending; publishes the lowest finished row every
-// kPublishRows rows so that A z can follow it on the other thread. Returns r . z (rows
-// descending), added here because the sweep's rows wait on each other anyway.
-double PressureSolver::Impl::back(std::atomic<int>* progress) {
-  const int n = rows;
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const int* dpos = diag_at.data();
-  const float* fv = f.data();
-  const double* id = inv_diag.data();
-  const double* rp = r.data();
-  double* zp = z.data();
-  double rz = 0.0;
-  for (int i = n - 1; i >= 0; --i) {
-    if (ic) zp[i] = (zp[i] - row_dot(fv, inner, zp, dpos[i] + 1, outer[i + 1])) * id[i];
-    rz += rp[i] * zp[i];
-    if (progress != nullptr && i % kPublishRows == 0) progress->store(i, std::memory_order_release);
-  }
-  if (progress != nullptr) progress->store(0, std::memory_order_release);
-  return rz;
-}
-
-// w = A z, rows descending, row i as soon as the back sweep has passed the lowest column of
-// row i (`progress` null: z is complete). Returns false if `stop` came first.
-bool PressureSolver::Impl::multiply_behind(const std::atomic<int>* progress, const std::atomic<int>* stop) {
-  const int n = rows;
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* v = a.valuePtr();
-  const double* zp = z.data();
-  double* wp = w.data();
-  int done = progress != nullptr ? progress->load(std::memory_order_acquire) : 0;
-  for (int i = n - 1; i >= 0; --i) {
-    const int need = inner[outer[i]];  // columns ascending: the lowest one
-    if (done > need) {
-      bool stopped = false;
-      wait_until([&] {
-        done = progress->load(std::memory_order_acquire);
-        stopped = stop->load(std::memory_order_acquire) != 0;
-        return done <= need || stopped;
-      });
-      if (done > need) return false;
-    }
-    wp[i] = row_dot(v, inner, zp, outer[i], outer[i + 1]);
-  }
-  return true;
-}
-
-// d = z + beta d and q = A d = w + beta q (first: d = z, q = w); returns d . q (ascending).
-double PressureSolver::Impl::directions(double beta, bool first) {
-  const int n = rows;
-  const double* zp = z.data();
-  const double* wp = w.data();
-  double* dp = d.data();
-  double* qp = q.data();
   double dq = 0.0;
   for (int i = 0; i < n; ++i) {
-    dp[i] = first ? zp[i] : zp[i] + beta * dp[i];
-    qp[i] = first ? wp[i] : wp[i] + beta * qp[i];
-    dq += dp[i] * qp[i];
+    const double s = row_dot(v, inner, d, outer[i], outer[i + 1]);
+    q[i] = s;
+    dq += d[i] * s;
   }
   return dq;
 }
 
-void PressureSolver::Impl::update_x(double alpha) {
-  double* xp = x.data();
-  const double* dp = d.data();
-  for (int i = 0; i < rows; ++i) xp[i] += alpha * dp[i];
-}
+}  // namespace
 
-// Preconditioned conjugate gradient, warm-started from x; stops when |r| <= tol |b|. Per
-// step the sweeps of M^-1 are the critical path; A d is formed as A z + beta A d_old so
-// that A z can follow the back sweep row by row (on a second thread) instead of waiting
-// for the whole new direction. Every value comes from the same operations in the same
-// order on one thread or two, so the result does not depend on the thread count.
+// Preconditioned conjugate gradient, warm-started from x; stops when |r| <= tol |b|.
 PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
   ic = settings.preconditioner == Preconditioner::incomplete_cholesky;
   const int n = rows;
@@ -260,118 +146,58 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
     res.converged = true;
     return res;
   }
+  if (ic) {
+    if (!factor_ic0()) {
+      res.error = HUGE_VAL;  // reported as not converged
+      return res;
+    }
+  } else {
+    inv_diag.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) inv_diag[static_cast<std::size_t>(i)] = 1.0 / a.valuePtr()[diag_at[static_cast<std::size_t>(i)]];
+  }
   if (r.size() != x.size()) {
     r.resize(x.size());
     z.resize(x.size());
     d.resize(x.size());
     q.resize(x.size());
-    w.resize(x.size());
   }
+  double* xp = x.data();
+  double* rp = r.data();
+  double* zp = z.data();
+  double* dp = d.data();
+  double* qp = q.data();
+  multiply(a, n, xp, rp);
+  double rr = 0.0;
+  for (int i = 0; i < n; ++i) {
+    rp[i] = b[i] - rp[i];
+    rr += rp[i] * rp[i];
+  }
+  double r_norm = std::sqrt(rr);
   const double target = settings.tolerance * b_norm;
-  const int max_it = settings.max_iterations;
-  bool factored = true;
-  double r_norm = 0.0;
-  int it = 0;
-  auto prepare = [&] {
-    if (ic) return factor_ic0();
-    inv_diag.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) inv_diag[static_cast<std::size_t>(i)] = 1.0 / a.valuePtr()[diag_at[static_cast<std::size_t>(i)]];
-    return true;
-  };
-
-  int threads = 1;
-#ifdef _OPENMP
-  threads = std::min(2, omp_get_max_threads());
-#endif
-  auto serial = [&] {
-    factored = prepare();
-    r_norm = std::sqrt(initial_residual());
-    if (!factored || r_norm <= target || max_it <= 0) return;
-    forward(0.0, false);
-    double rz = back(nullptr);
-    multiply_behind(nullptr, nullptr);
-    double alpha = rz / directions(0.0, true);
-    for (;;) {
-      r_norm = std::sqrt(forward(alpha, true));
-      update_x(alpha);
-      if (++it >= max_it || r_norm <= target) return;
-      const double rz_new = back(nullptr);
-      multiply_behind(nullptr, nullptr);
-      const double beta = rz_new / rz;
-      rz = rz_new;
-      alpha = rz / directions(beta, false);
-    }
-  };
-  if (threads < 2) {
-    serial();
-  } else {
-    // Thread 0 runs the sweeps and the scalar recurrence; thread 1 forms r_0 while the
-    // factor runs, then per step x += alpha d while the forward sweep runs and A z behind
-    // the back sweep. Step e (from 1) is published in `epoch`, A z of step e in `done`.
-    std::atomic<int>& progress = sync[0].value;
-    std::atomic<int>& epoch = sync[1].value;
-    std::atomic<int>& done = sync[2].value;
-    std::atomic<int>& stop = sync[3].value;
-    progress.store(n, std::memory_order_relaxed);
-    epoch.store(0, std::memory_order_relaxed);
-    done.store(-1, std::memory_order_relaxed);
-    stop.store(0, std::memory_order_relaxed);
-    double shared_alpha = 0.0, shared_rr = 0.0;
-#pragma omp parallel num_threads(2)
-    {
-      int thread = 0, team = 1;
-#ifdef _OPENMP
-      thread = omp_get_thread_num();
-      team = omp_get_num_threads();
-#endif
-      if (team < 2) {
-        serial();  // the runtime gave one thread
-      } else if (thread == 1) {
-        shared_rr = initial_residual();
-        done.store(0, std::memory_order_release);
-        for (int e = 1;; ++e) {
-          // A stop is read after the epoch it follows, so a last x update is not lost.
-          bool stopped = false;
-          wait_until([&] {
-            if (epoch.load(std::memory_order_acquire) >= e) return true;
-            stopped = stop.load(std::memory_order_acquire) != 0;
-            return stopped && epoch.load(std::memory_order_acquire) < e;
-          });
-          if (stopped && epoch.load(std::memory_order_acquire) < e) break;
-          if (e >= 2) update_x(shared_alpha);
-          if (!multiply_behind(&progress, &stop)) break;
-          done.store(e, std::memory_order_release);
-        }
-      } else if (thread == 0) {
-        factored = prepare();
-        wait_until([&] { return done.load(std::memory_order_acquire) >= 0; });
-        r_norm = std::sqrt(shared_rr);
-        if (factored && r_norm > target && max_it > 0) {
-          forward(0.0, false);
-          epoch.store(1, std::memory_order_release);
-          double rz = back(&progress);
-          wait_until([&] { return done.load(std::memory_order_acquire) >= 1; });
-          double alpha = rz / directions(0.0, true);
-          for (int e = 2;; ++e) {
-            shared_alpha = alpha;
-            progress.store(n, std::memory_order_relaxed);
-            epoch.store(e, std::memory_order_release);
-            r_norm = std::sqrt(forward(alpha, true));
-            if (++it >= max_it || r_norm <= target) break;
-            const double rz_new = back(&progress);
-            wait_until([&] { return done.load(std::memory_order_acquire) >= e; });
-            const double beta = rz_new / rz;
-            rz = rz_new;
-            alpha = rz / directions(beta, false);
-          }
-        }
-        stop.store(1, std::memory_order_release);
-      }
-    }
+  apply(rp, zp);
+  double rz = 0.0;
+  for (int i = 0; i < n; ++i) {
+    dp[i] = zp[i];
+    rz += rp[i] * zp[i];
   }
-  if (!factored) {
-    res.error = HUGE_VAL;  // reported as not converged
-    return res;
+  int it = 0;
+  while (r_norm > target && it < settings.max_iterations) {
+    const double alpha = rz / multiply(a, n, dp, qp);
+    rr = 0.0;
+    for (int i = 0; i < n; ++i) {
+      xp[i] += alpha * dp[i];
+      rp[i] -= alpha * qp[i];
+      rr += rp[i] * rp[i];
+    }
+    r_norm = std::sqrt(rr);
+    ++it;
+    if (r_norm <= target) break;
+    apply(rp, zp);
+    double rz_new = 0.0;
+    for (int i = 0; i < n; ++i) rz_new += rp[i] * zp[i];
+    const double beta = rz_new / rz;
+    for (int i = 0; i < n; ++i) dp[i] = zp[i] + beta * dp[i];
+    rz = rz_new;
   }
   res.iterations = it;
   res.error = r_norm / b_norm;
