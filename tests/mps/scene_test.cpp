@@ -32,7 +32,17 @@ TEST(MpsScene, ReadsDefaultsAndValues) {
   EXPECT_EQ(s->solver.source, mps::SourceTerm::mixed);
   EXPECT_DOUBLE_EQ(s->solver.relaxation, 0.05);
   EXPECT_EQ(s->solver.gradient, mps::GradientModel::corrected);
+  EXPECT_EQ(s->solver.divergence, mps::DivergenceModel::plain);
   EXPECT_FALSE(s->wavemaker.has_value());
+}
+
+TEST(MpsScene, DivergenceModelKey) {
+  auto s = parse_scene(std::string(kTank) + "[solver]\ndivergence = \"corrected\"\n", "d.toml");
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  EXPECT_EQ(s->solver.divergence, mps::DivergenceModel::corrected);
+  auto bad = parse_scene(std::string(kTank) + "[solver]\ndivergence = \"exact\"\n", "d.toml");
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("solver.divergence"), std::string::npos) << bad.status().message();
 }
 
 TEST(MpsScene, GradientModelKey) {

@@ -66,6 +66,9 @@ Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<
   dvy_.assign(n, 0.0);
   n_start_.assign(n, 0.0);
   near_.assign(n, 0);
+  cinv_xx_.assign(n, 2.0);
+  cinv_xy_.assign(n, 0.0);
+  cinv_yy_.assign(n, 2.0);
   surface_.assign(n, 0);
   sheet_.assign(n, 0);
   fluid_count_ = particles_.count(ParticleType::fluid);

@@ -36,6 +36,7 @@ Status Solver::step() {
   pair_geometry();
   number_density();
   mark_free_surface();
+  corrective_matrices();
   if (Status s = solve_pressure(dt); !s.ok()) return s;
   correct_velocity(dt);
   double vmax2 = 0.0;
@@ -277,6 +278,43 @@ void Solver::mark_free_surface() {
   last_.surface_particles = count;
 }
 
+// C_i^-1 of the corrected gradient (Khayyer & Gotoh 2011) for every fluid particle, with
+// C_i = (1/n0) sum w r r^T / r^2 over the non-dummy pairs inside re_density; d I (the plain
+// model's d/n0) for the pmin gradient, for walls, and where C_i is nearly singular (a droplet
+// with one or two neighbours). Shared by the divergence of the mixed source and the gradient,
+// so that the projection's divergence and gradient models match (see solve_pressure()).
+void Solver::corrective_matrices() {
+  const Particles& p = particles_;
+  const Index n = static_cast<Index>(p.size());
+  const double n0 = lattice_.n0_density;
+  const bool corrected = settings_.gradient == GradientModel::corrected;
+  // det C of a full lattice is 1/d^2; trust C^-1 down to a fifth of that.
+  constexpr double kMinDet = 0.2 / (kDim * kDim);
+#pragma omp parallel for schedule(static)
+  for (Index ii = 0; ii < n; ++ii) {
+    const std::size_t i = u(ii);
+    cinv_xx_[i] = cinv_yy_[i] = kDim;
+    cinv_xy_[i] = 0.0;
+    if (!corrected || p.type[i] != ParticleType::fluid) continue;
+    double cxx = 0.0, cxy = 0.0, cyy = 0.0;
+    const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
+    for (std::size_t k = begin; k < end; ++k) {
+      const auto j = static_cast<std::size_t>(inner_j_[k]);
+      const double mask = p.type[j] != ParticleType::dummy ? 1.0 : 0.0;
+      const double ex = mask * inner_gx_[k], ey = mask * inner_gy_[k];
+      const double dx = inner_dx_[k], dy = inner_dy_[k];  // the list's build positions are these
+      cxx += ex * dx;  // w dx dx / r^2
+      cxy += ex * dy;
+      cyy += ey * dy;
+    }
+    const double det = (cxx * cyy - cxy * cxy) / (n0 * n0);
+    if (det < kMinDet) continue;
+    cinv_xx_[i] = cyy / (n0 * det);
+    cinv_xy_[i] = -cxy / (n0 * det);
+    cinv_yy_[i] = cxx / (n0 * det);
+  }
+}
+
 // Source of the PPE (A = -laplacian): standard (gamma rho/dt^2)(n* - n0)/n0, or the mixed
 // source of Tanaka & Masunaga 2010, -(rho/dt) div u* + gamma (rho/(dt dt_max))(n^k - n0)/n0,
 // with the divergence model (d/n0) sum (u_j - u_i).(r_j - r_i)/r^2 w. The mixed density term
@@ -291,6 +329,9 @@ Status Solver::solve_pressure(double dt) {
   const double rho = settings_.rho;
   const double gamma = settings_.relaxation;
   const bool mixed = settings_.source == SourceTerm::mixed;
+  const bool corrected_div = settings_.divergence == DivergenceModel::corrected;
+  // At 0.2 (the gradient's trust level) a particle leaves the beach at t = 5.5 s.
+  constexpr double kDivergenceTrust = 0.4;
   const double density_gamma = mixed ? gamma : (gamma > 0.0 ? gamma : 1.0);
   // In the mixed source the number-density term only steers the density back to n0; it
   // relaxes over dt_max rather than dt, so a tiny time step does not make it stiff (with
@@ -316,18 +357,43 @@ Status Solver::solve_pressure(double dt) {
     const double density = mixed ? n_start_[i] : p.n[i];
     double src = density_gamma * rho / (dt * density_time) * (density - n0) / n0;
     if (mixed) {
-      double div = 0.0;
       // Only pairs inside re_density have a gradient vector (r w / r^2 = 0 beyond).
       const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
-      for (std::size_t k = begin; k < end; ++k) {
-        const auto j = static_cast<std::size_t>(inner_j_[k]);
-        // A wall-dummy pair counts twice: the dummy row, which would hold the other half
-        // of the pair's divergence, has no equation (Gauss: the sum of the sources over
-        // all rows must stay the total flux rho g / l0 per column).
-        const double twice = p.type[j] == ParticleType::dummy ? 2.0 : 1.0;
-        div += twice * ((star_vx(j) - star_vx(i)) * inner_gx_[k] + (star_vy(j) - star_vy(i)) * inner_gy_[k]);
+      // det C^-1 = 1 / det C: d^2 in a full lattice.
+      const double det_inv = cinv_xx_[i] * cinv_yy_[i] - cinv_xy_[i] * cinv_xy_[i];
+      if (corrected_div && p.type[i] == ParticleType::fluid && det_inv <= kDim * kDim / kDivergenceTrust) {
+        // The velocity gradient with the gradient model's C_i^-1, dummies masked as there:
+        // div u = (1/n0) sum_ab M_ab Cinv_ba, M = sum (u_j - u_i) e_j^T. With the plain
+        // divergence (d/n0) against the corrected gradient, the correction on a truncated
+        // stencil (the surge tip, the free surface) overshoots the compression the PPE
+        // answers, by up to C^-1 / d = 2 (dam-break front 0.045 ahead of the K&O MPS curve
+        // over five runs, 0.020 with this; issue 3). A stretched stencil (a jet or sheet not
+        // flagged as surface) would amplify its divergence into a pressure spike: only
+        // stencils with det C at least kDivergenceTrust of a full lattice's use it.
+        double mxx = 0.0, mxy = 0.0, myx = 0.0, myy = 0.0;
+        for (std::size_t k = begin; k < end; ++k) {
+          const auto j = static_cast<std::size_t>(inner_j_[k]);
+          const double mask = p.type[j] != ParticleType::dummy ? 1.0 : 0.0;
+          const double ex = mask * inner_gx_[k], ey = mask * inner_gy_[k];
+          const double ux = star_vx(j) - star_vx(i), uy = star_vy(j) - star_vy(i);
+          mxx += ux * ex;
+          mxy += ux * ey;
+          myx += uy * ex;
+          myy += uy * ey;
+        }
+        src -= rho / dt / n0 * (mxx * cinv_xx_[i] + mxy * cinv_xy_[i] + myx * cinv_xy_[i] + myy * cinv_yy_[i]);
+      } else {
+        double div = 0.0;
+        for (std::size_t k = begin; k < end; ++k) {
+          const auto j = static_cast<std::size_t>(inner_j_[k]);
+          // A wall-dummy pair counts twice: the dummy row, which would hold the other half
+          // of the pair's divergence, has no equation (Gauss: the sum of the sources over
+          // all rows must stay the total flux rho g / l0 per column).
+          const double twice = p.type[j] == ParticleType::dummy ? 2.0 : 1.0;
+          div += twice * ((star_vx(j) - star_vx(i)) * inner_gx_[k] + (star_vy(j) - star_vy(i)) * inner_gy_[k]);
+        }
+        src -= rho / dt * kDim / n0 * div;
       }
-      src -= rho / dt * kDim / n0 * div;
     }
     b[i] = src;
   }
@@ -352,15 +418,13 @@ Status Solver::solve_pressure(double dt) {
 // its C_yy is about 1/4, so the plain model gives it half of the hydrostatic rho g and the
 // surface row sinks onto the row below. The corrected model uses C_i^-1 (Khayyer & Gotoh
 // 2011), which is exact for a linear pressure on any stencil that spans the plane; where C_i
-// is nearly singular (a droplet with one or two neighbours) it falls back to d I.
+// is nearly singular (a droplet with one or two neighbours) it falls back to d I (both from
+// corrective_matrices()).
 void Solver::correct_velocity(double dt) {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
   const double n0 = lattice_.n0_density;
   const double scale = -dt / settings_.rho / n0;
-  const bool corrected = settings_.gradient == GradientModel::corrected;
-  // det C of a full lattice is 1/d^2; trust C^-1 down to a fifth of that.
-  constexpr double kMinDet = 0.2 / (kDim * kDim);
 #pragma omp parallel for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
@@ -377,27 +441,14 @@ void Solver::correct_velocity(double dt) {
     }
     // sum (p_j - pmin) e_j over the same pairs, dummies masked out (e = r w / r^2); not
     // sum p_j e_j - pmin sum e_j, which cancels two large sums.
-    double gx = 0.0, gy = 0.0, cxx = 0.0, cxy = 0.0, cyy = 0.0;
+    double gx = 0.0, gy = 0.0;
     for (std::size_t k = begin; k < end; ++k) {
       const auto j = static_cast<std::size_t>(inner_j_[k]);
       const double mask = p.type[j] != ParticleType::dummy ? 1.0 : 0.0;
-      const double ex = mask * inner_gx_[k], ey = mask * inner_gy_[k];
-      gx += (p.p[j] - pmin) * ex;
-      gy += (p.p[j] - pmin) * ey;
-      if (corrected) {
-        const double dx = inner_dx_[k], dy = inner_dy_[k];  // the list's build positions are these
-        cxx += ex * dx;  // w dx dx / r^2
-        cxy += ex * dy;
-        cyy += ey * dy;
-      }
+      gx += (p.p[j] - pmin) * mask * inner_gx_[k];
+      gy += (p.p[j] - pmin) * mask * inner_gy_[k];
     }
-    double mxx = kDim, mxy = 0.0, myy = kDim;  // C^-1, d I in a full lattice
-    const double det = (cxx * cyy - cxy * cxy) / (n0 * n0);
-    if (corrected && det >= kMinDet) {
-      mxx = cyy / (n0 * det);
-      mxy = -cxy / (n0 * det);
-      myy = cxx / (n0 * det);
-    }
+    const double mxx = cinv_xx_[i], mxy = cinv_xy_[i], myy = cinv_yy_[i];  // C^-1, d I in a full lattice
     dvx_[i] = scale * (mxx * gx + mxy * gy);
     dvy_[i] = scale * (mxy * gx + myy * gy);
   }

@@ -215,6 +215,8 @@ Scene read_scene(const toml::table& root, const std::string& file) {
   m.relaxation = sol.number("relaxation", m.source == mps::SourceTerm::mixed ? 0.05 : 0.2, 0.0, 1.0);
   m.gradient = sol.text("gradient", "corrected", {"corrected", "pmin"}) == "pmin" ? mps::GradientModel::pmin
                                                                                  : mps::GradientModel::corrected;
+  m.divergence = sol.text("divergence", "plain", {"plain", "corrected"}) == "corrected" ? mps::DivergenceModel::corrected
+                                                                                      : mps::DivergenceModel::plain;
   m.tolerance = sol.number("tolerance", m.tolerance, 1e-15, 0.1);
   m.max_iterations = sol.integer("max_iterations", m.max_iterations, 1, 1000000);
   m.preconditioner = sol.text("preconditioner", "incomplete_cholesky", {"incomplete_cholesky", "jacobi"}) == "jacobi"

@@ -69,6 +69,7 @@ class Solver {
   void pair_block(std::size_t begin, std::size_t end);
   void number_density();
   void mark_free_surface();
+  void corrective_matrices();
   Status solve_pressure(double dt);
   void correct_velocity(double dt);
   Status check_state() const;
@@ -94,6 +95,8 @@ class Solver {
   std::vector<std::int32_t> inner_j_;
   std::vector<double> inner_gx_, inner_gy_, inner_dx_, inner_dy_;
   std::vector<double> list_x_, list_y_;  // positions the neighbour list was built at
+  // C_i^-1 (symmetric: xx, xy, yy) of the corrected gradient and divergence; d I elsewhere.
+  std::vector<double> cinv_xx_, cinv_xy_, cinv_yy_;
   std::vector<std::uint8_t> surface_;
   std::vector<std::uint8_t> sheet_;  // scratch of the sheet rule in mark_free_surface
   std::vector<std::int32_t> order_;

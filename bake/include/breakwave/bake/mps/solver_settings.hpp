@@ -18,6 +18,18 @@ enum class GradientModel : std::uint8_t {
               // (Khayyer & Gotoh 2011): exact for linear p also on truncated stencils
 };
 
+// Velocity divergence in the mixed source term.
+enum class DivergenceModel : std::uint8_t {
+  plain,      // (d/n0) sum (u_j - u_i).(r_j - r_i) w / r^2
+  corrected,  // with the corrected gradient's C_i^-1 on fluid rows where det C_i is at least
+              // 0.4 of a full lattice's: it matches the corrected gradient, so the projection
+              // does not overshoot on truncated stencils. Dam-break front 0.015 from the K&O MPS
+              // curve (plain 0.050), hydrostatic RMS 1.11 % (1.05 %; worst step 7.8 %, 3.7 %);
+              // but the beach overturns over the flat bed (2 frames) with 27 splash candidates
+              // a frame, and at the gradient's 0.2 trust level a particle leaves it: not the
+              // default (issue 3).
+};
+
 enum class Preconditioner : std::uint8_t { incomplete_cholesky, jacobi };
 
 struct SolverSettings {
@@ -46,6 +58,7 @@ struct SolverSettings {
   double surface_sheet = 0.75;
   SourceTerm source = SourceTerm::mixed;
   GradientModel gradient = GradientModel::corrected;
+  DivergenceModel divergence = DivergenceModel::plain;
   // gamma of the number-density part (mixed: over dt_max; standard: 0.2 typical). Mixed 0.05:
   // in the 5 s hydrostatic tank 0.01 lets density errors pile up into pressure bursts (RMS
   // 4.5 % of rho g H over [2, 5] s, 449 of 3001 steps above 3 %); 0.05 gives 1.07 % (1 step).
