@@ -33,40 +33,67 @@ std::map<std::string, std::vector<std::pair<double, double>>> read_reference() {
   return sets;
 }
 
-}  // namespace
+struct FrontErrors {
+  double ko_mps = 1e30, ko_experiment = 1e30, martin_moyce = 1e30;
+  int n_mps = 0, n_exp = 0, n_mm = 0;
+};
 
-TEST(MpsValidation, DamBreakSurgeFront) {
+// Runs the dam break until the front reaches the far wall; mean |dZ| against each set.
+FrontErrors run_dam_break(const std::vector<std::string>& overrides) {
+  FrontErrors e;
   const auto reference = read_reference();
-  ASSERT_EQ(reference.size(), 3u);
+  EXPECT_EQ(reference.size(), 3u);
+  if (reference.size() != 3u) return e;
   Scene scene;
-  auto solver = test::load_solver("dambreak.toml", {}, &scene);
-  ASSERT_TRUE(solver);
+  auto solver = test::load_solver("dambreak.toml", overrides, &scene);
+  EXPECT_TRUE(solver);
+  if (!solver) return e;
   const double a = 0.25, g = 9.81, wall = scene.tank.width;
   std::vector<double> T{0.0}, Z{a / a};
   double iterations = 0.0;
   while (solver->time() < scene.end_time) {
     const breakwave::Status st = solver->step();
-    ASSERT_TRUE(st.ok()) << st.message();
+    EXPECT_TRUE(st.ok()) << st.message();
+    if (!st.ok()) return e;
     iterations += solver->last_step().poisson_iterations;
     const double front = test::surge_front(*solver);
     T.push_back(solver->time() * std::sqrt(2.0 * g / a));
     Z.push_back(front / a);
     if (front >= wall - 1e-9) break;  // reached the far wall
   }
-  int n_mps = 0, n_exp = 0, n_mm = 0;
-  const double d_mps = test::mean_abs_difference(T, Z, reference.at("ko_mps"), &n_mps);
-  const double d_exp = test::mean_abs_difference(T, Z, reference.at("ko_experiment"), &n_exp);
-  const double d_mm = test::mean_abs_difference(T, Z, reference.at("martin_moyce"), &n_mm);
+  e.ko_mps = test::mean_abs_difference(T, Z, reference.at("ko_mps"), &e.n_mps);
+  e.ko_experiment = test::mean_abs_difference(T, Z, reference.at("ko_experiment"), &e.n_exp);
+  e.martin_moyce = test::mean_abs_difference(T, Z, reference.at("martin_moyce"), &e.n_mm);
   std::printf("dam break: %lld steps to T = %.3f, %zu particles, %.1f Poisson iterations/step, max Courant %.3f\n",
               static_cast<long long>(solver->step_count()), T.back(), solver->particles().size(),
               iterations / double(solver->step_count()), solver->max_courant());
-  std::printf("mean |dZ|: K&O MPS %.3f (%d points), K&O experiment %.3f (%d), Martin & Moyce %.3f (%d)\n", d_mps, n_mps,
-              d_exp, n_exp, d_mm, n_mm);
-  RecordProperty("front_error_ko_mps", std::to_string(d_mps));
-  RecordProperty("front_error_ko_experiment", std::to_string(d_exp));
-  RecordProperty("front_error_martin_moyce", std::to_string(d_mm));
-  EXPECT_GE(n_mps, 5);
-  EXPECT_GE(n_exp, 7);
-  EXPECT_LE(d_mps, 0.10);
-  EXPECT_LE(d_exp, 0.35);
+  std::printf("mean |dZ|: K&O MPS %.3f (%d points), K&O experiment %.3f (%d), Martin & Moyce %.3f (%d)\n", e.ko_mps,
+              e.n_mps, e.ko_experiment, e.n_exp, e.martin_moyce, e.n_mm);
+  return e;
+}
+
+}  // namespace
+
+TEST(MpsValidation, DamBreakSurgeFront) {
+  const FrontErrors e = run_dam_break({});
+  RecordProperty("front_error_ko_mps", std::to_string(e.ko_mps));
+  RecordProperty("front_error_ko_experiment", std::to_string(e.ko_experiment));
+  RecordProperty("front_error_martin_moyce", std::to_string(e.martin_moyce));
+  EXPECT_GE(e.n_mps, 5);
+  EXPECT_GE(e.n_exp, 7);
+  EXPECT_LE(e.ko_mps, 0.10);
+  EXPECT_LE(e.ko_experiment, 0.35);
+}
+
+// The corrected divergence (not the default: the beach) brings the front within the 0.03 of
+// the reference open-source MPS code (issue 3). The figure moves with a 1-2 % change of
+// dt_max: 0.015-0.028 over five such runs (scripts/dambreak-front-screen.sh); with the plain
+// divergence it is 0.050 here (0.034-0.058).
+TEST(MpsValidation, DamBreakSurgeFrontCorrectedDivergence) {
+  const FrontErrors e = run_dam_break({"solver.divergence=corrected"});
+  RecordProperty("front_error_ko_mps", std::to_string(e.ko_mps));
+  EXPECT_GE(e.n_mps, 5);
+  EXPECT_GE(e.n_exp, 7);
+  EXPECT_LE(e.ko_mps, 0.03);
+  EXPECT_LE(e.ko_experiment, 0.35);
 }
