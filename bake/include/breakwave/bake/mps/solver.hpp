@@ -68,6 +68,7 @@ class Solver {
   void number_density();
   std::uint8_t surface_flag(std::size_t i) const;
   void mark_free_surface();
+  void corrective_matrices();
   Status solve_pressure(double dt);
   void correct_velocity(double dt);
   Status check_state() const;
@@ -93,6 +94,8 @@ class Solver {
   std::vector<std::int32_t> inner_j_;
   std::vector<double> inner_gx_, inner_gy_;
   std::vector<double> list_x_, list_y_;  // positions the neighbour list was built at
+  // C_i^-1 (symmetric: xx, xy, yy) of the corrected gradient and divergence; d I elsewhere.
+  std::vector<double> cinv_xx_, cinv_xy_, cinv_yy_;
   std::vector<std::uint8_t> surface_;
   std::vector<std::uint8_t> by_density_;  // free surface by n* or the neighbour count
   std::vector<std::int32_t> order_;
