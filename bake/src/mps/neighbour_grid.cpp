@@ -65,6 +65,10 @@ std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vect
                                    std::vector<double>& dx, std::vector<double>& dy, std::int32_t* offset) const {
   std::size_t count = 0;
   for (std::size_t i = begin; i < end; ++i) {
+    if (listed_ != nullptr && listed_[i] == 0) {
+      offset[i + 1] = static_cast<std::int32_t>(count);
+      continue;
+    }
     const int c = cell_of_[i];
     const int cx = c % nx_, cy = c / nx_;
     const int x_lo = std::max(cx - 1, 0), x_hi = std::min(cx + 1, nx_ - 1);
@@ -104,6 +108,17 @@ std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vect
 
 void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double>& y, double radius,
                           NeighbourList& out) {
+  build_rows(x, y, radius, nullptr, out);
+}
+
+void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double>& y, double radius,
+                          const std::vector<std::uint8_t>& listed, NeighbourList& out) {
+  build_rows(x, y, radius, listed.data(), out);
+}
+
+void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<double>& y, double radius,
+                               const std::uint8_t* listed, NeighbourList& out) {
+  listed_ = listed;
   bin(x, y, radius);
   const std::size_t n = x.size();
   const double r2 = radius * radius;

@@ -141,9 +141,14 @@ void Solver::reorder() {
 double Solver::list_radius() const { return std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0; }
 
 // The list at the present positions, which are kept so that list_is_stale() can bound how
-// far the particles have moved since.
+// far the particles have moved since. Dummy particles get no row (they are still the
+// neighbours of others): no phase reads one, as a dummy has no equation of its own. In
+// the beach that is 767 of 2819 rows.
 void Solver::build_list() {
-  grid_.build(particles_.x, particles_.y, list_radius(), neighbours_);
+  const Particles& p = particles_;
+  listed_.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) listed_[i] = p.type[i] != ParticleType::dummy ? 1 : 0;
+  grid_.build(p.x, p.y, list_radius(), listed_, neighbours_);
   list_x_ = particles_.x;  // same length every time: no allocation after the first
   list_y_ = particles_.y;
 }

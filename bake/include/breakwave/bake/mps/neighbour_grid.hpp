@@ -20,6 +20,10 @@ class NeighbourGrid {
   // Builds the list of all pairs closer than `radius`. Buffers are reused between calls.
   void build(const std::vector<double>& x, const std::vector<double>& y, double radius,
              NeighbourList& out);
+  // The same with rows only for the particles whose `listed` flag is set; the others keep
+  // an empty row, but appear as neighbours j in the listed rows.
+  void build(const std::vector<double>& x, const std::vector<double>& y, double radius,
+             const std::vector<std::uint8_t>& listed, NeighbourList& out);
 
   // Order of the particles by cell (row-major), for reordering memory by locality.
   void cell_order(const std::vector<double>& x, const std::vector<double>& y, double radius,
@@ -35,6 +39,8 @@ class NeighbourGrid {
   std::size_t collect(const std::vector<double>& x, const std::vector<double>& y, double r2, std::size_t begin,
                       std::size_t end, std::vector<std::int32_t>& index, std::vector<double>& dx,
                       std::vector<double>& dy, std::int32_t* offset) const;
+  void build_rows(const std::vector<double>& x, const std::vector<double>& y, double radius,
+                  const std::uint8_t* listed, NeighbourList& out);
 
   double min_x_ = 0.0, min_y_ = 0.0, cell_ = 1.0;
   int nx_ = 0, ny_ = 0;
@@ -43,6 +49,7 @@ class NeighbourGrid {
   std::vector<std::int32_t> sorted_;       // particles grouped by cell
   std::vector<double> sorted_x_, sorted_y_;  // their positions, contiguous per grid row
   std::vector<std::int32_t> cursor_;       // fill position per cell during binning
+  const std::uint8_t* listed_ = nullptr;   // rows wanted during a build; null: all
   std::vector<Pairs> chunks_;              // per-thread lists (OpenMP build)
   std::vector<std::size_t> chunk_base_;    // where each thread's list starts
 };
