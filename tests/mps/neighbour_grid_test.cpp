@@ -141,6 +141,48 @@ TEST(MpsNeighbourGrid, CellOrderIsAPermutation) {
   EXPECT_EQ(order.back(), 2);  // the highest cell row comes last
 }
 
+// Rows only for the flagged particles: theirs are the full rows (the unflagged particles
+// still among their neighbours), the others' rows are empty; on 1 and 2 threads.
+TEST(MpsNeighbourGrid, RowsOnlyForListedParticles) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(0.0, 0.6), uy(0.0, 0.3);
+  std::vector<double> x(3000), y(3000);
+  std::vector<std::uint8_t> listed(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = ux(rng);
+    y[i] = uy(rng);
+    listed[i] = i % 3 != 0 ? 1 : 0;
+  }
+  NeighbourGrid grid;
+  NeighbourList all, some;
+  grid.build(x, y, 0.031, all);
+#ifdef _OPENMP
+  const int saved = omp_get_max_threads();
+  for (const int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+#endif
+    grid.build(x, y, 0.031, listed, some);
+    std::size_t unlisted_neighbours = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const auto begin = some.index.begin() + some.offset[i], end = some.index.begin() + some.offset[i + 1];
+      if (listed[i] == 0) {
+        ASSERT_EQ(begin, end) << "particle " << i;
+        continue;
+      }
+      const std::vector<int> want(all.index.begin() + all.offset[i], all.index.begin() + all.offset[i + 1]);
+      ASSERT_EQ(std::vector<int>(begin, end), want) << "particle " << i;
+      for (auto k = static_cast<std::size_t>(some.offset[i]); k < static_cast<std::size_t>(some.offset[i + 1]); ++k) {
+        ASSERT_EQ(some.dx[k], x[static_cast<std::size_t>(some.index[k])] - x[i]);
+        unlisted_neighbours += listed[static_cast<std::size_t>(some.index[k])] == 0 ? 1 : 0;
+      }
+    }
+    EXPECT_GT(unlisted_neighbours, x.size());
+#ifdef _OPENMP
+  }
+  omp_set_num_threads(saved);
+#endif
+}
+
 #ifdef _OPENMP
 // Threads list ranges of particles into buffers that are joined in order: the list must be
 // the one-thread list, entry for entry.
