@@ -38,6 +38,37 @@ TEST(Splash, SelectsFluidOutsideTheBodyBelowTheLimitSortedById) {
   EXPECT_EQ(out[0].id, 30u);
 }
 
+// Airborne only: a particle outside the body that still touches the body or a wall (within
+// clearance x l0) is a surface or run-up particle, not spray.
+TEST(Splash, LeavesOutWhatTouchesTheBodyOrAWall) {
+  ParticleFrame f;
+  f.l0 = 0.02;
+  add_particle(f, ParticleType::fluid, 0.0f, 0.0f, 0, 0, 1.0f);    // body
+  add_particle(f, ParticleType::fluid, 0.0f, 0.025f, 0, 0, 0.4f);  // popped onto the body: 1.25 l0
+  add_particle(f, ParticleType::wall, 1.0f, 0.0f, 0, 0, 0.6f);
+  add_particle(f, ParticleType::fluid, 1.0f, 0.02f, 0, 0, 0.3f);   // a film on the wall: 1 l0
+  add_particle(f, ParticleType::dummy, 2.0f, 0.0f, 0, 0, 0.0f);
+  add_particle(f, ParticleType::fluid, 2.0f, 0.029f, 0, 0, 0.3f);  // 1.45 l0 above a dummy
+  add_particle(f, ParticleType::fluid, 0.0f, 0.031f, 1, 0, 0.2f);   // 1.55 l0 above the body
+  add_particle(f, ParticleType::fluid, 0.5f, 0.5f, 2, 0, 0.1f);    // a lone droplet
+  add_particle(f, ParticleType::fluid, 0.5f, 0.51f, 3, 0, 0.1f);   // and its neighbour: not blockers
+  f.id = {1, 2, 3, 4, 5, 6, 7, 8, 9};
+  const std::vector<uint8_t> body = {1, 0, 0, 0, 0, 0, 0, 0, 0};
+  std::vector<SplashParticle> out;
+  ASSERT_TRUE(select_splash(f, {}, body, out).ok());
+  std::vector<uint32_t> ids;
+  for (const SplashParticle& p : out) ids.push_back(p.id);
+  EXPECT_EQ(ids, (std::vector<uint32_t>{7, 8, 9}));
+
+  SplashSettings off;
+  off.clearance = 0;
+  ASSERT_TRUE(select_splash(f, off, body, out).ok());
+  EXPECT_EQ(out.size(), 6u);
+  off.clearance = -1;
+  EXPECT_FALSE(select_splash(f, off, body, out).ok());
+  EXPECT_TRUE(out.empty());
+}
+
 TEST(Splash, BadInput) {
   ParticleFrame f;
   add_particle(f, ParticleType::fluid, 0, 0, 0, 0, 0.5f);
