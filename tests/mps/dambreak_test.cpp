@@ -74,6 +74,9 @@ FrontErrors run_dam_break(const std::vector<std::string>& overrides) {
 
 }  // namespace
 
+// The scene as shipped, with the corrected divergence: the front within the 0.03 of the
+// reference open-source MPS code (issue 3). The figure moves with a 1-2 % change of dt_max:
+// 0.015-0.028 over five such runs (scripts/dambreak-front-screen.sh).
 TEST(MpsValidation, DamBreakSurgeFront) {
   const FrontErrors e = run_dam_break({});
   RecordProperty("front_error_ko_mps", std::to_string(e.ko_mps));
@@ -81,19 +84,18 @@ TEST(MpsValidation, DamBreakSurgeFront) {
   RecordProperty("front_error_martin_moyce", std::to_string(e.martin_moyce));
   EXPECT_GE(e.n_mps, 5);
   EXPECT_GE(e.n_exp, 7);
-  EXPECT_LE(e.ko_mps, 0.10);
+  EXPECT_LE(e.ko_mps, 0.03);
   EXPECT_LE(e.ko_experiment, 0.35);
 }
 
-// The corrected divergence (not the default: the beach) brings the front within the 0.03 of
-// the reference open-source MPS code (issue 3). The figure moves with a 1-2 % change of
-// dt_max: 0.015-0.028 over five such runs (scripts/dambreak-front-screen.sh); with the plain
-// divergence it is 0.050 here (0.034-0.058).
-TEST(MpsValidation, DamBreakSurgeFrontCorrectedDivergence) {
-  const FrontErrors e = run_dam_break({"solver.divergence=corrected"});
+// The plain divergence, which the wave scenes keep (with the corrected one the beach's
+// breakers curl over the flat bed): issue 3's bars. 0.050 here (0.034-0.058 over five
+// perturbed runs), ahead of the K&O MPS curve.
+TEST(MpsValidation, DamBreakSurgeFrontPlainDivergence) {
+  const FrontErrors e = run_dam_break({"solver.divergence=plain"});
   RecordProperty("front_error_ko_mps", std::to_string(e.ko_mps));
   EXPECT_GE(e.n_mps, 5);
   EXPECT_GE(e.n_exp, 7);
-  EXPECT_LE(e.ko_mps, 0.03);
+  EXPECT_LE(e.ko_mps, 0.10);
   EXPECT_LE(e.ko_experiment, 0.35);
 }
