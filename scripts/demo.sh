@@ -3,8 +3,11 @@
 # headless; writes out/beach.bwave, out/beach.png and out/bench.json, prints the summary.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-# OpenMP threads that spin on a shared 2-core machine slow the solver up to 10x; wait passively.
-export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}
+# OpenMP threads that spin on a shared 2-core machine slow the solver up to 10x, while a
+# passive wait turns every barrier into a futex sleep. A short spin before sleeping is as fast
+# as libgomp's default spin on an idle machine (beach, 2 threads: 5.7 s against 5.3-6.0 s for
+# 2500 steps, 6.0-6.4 s passive) at the CPU time of the passive wait.
+export GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-10000}
 ./scripts/build.sh
 mkdir -p out
 ./build/bake/breakwave-bake bake data/scenes/beach.toml -o out/beach.bwave
