@@ -13,6 +13,19 @@
 
 using namespace breakwave::bake::mps;
 
+namespace {
+
+// Points on a square lattice of spacing 0.01, row by row.
+void lattice(int columns, int rows, std::vector<double>& x, std::vector<double>& y) {
+  for (int j = 0; j < rows; ++j)
+    for (int i = 0; i < columns; ++i) {
+      x.push_back(0.01 * i);
+      y.push_back(0.01 * j);
+    }
+}
+
+}  // namespace
+
 TEST(MpsNeighbourGrid, MatchesBruteForce) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> ux(-0.3, 0.5), uy(0.0, 0.2);
@@ -51,11 +64,7 @@ TEST(MpsNeighbourGrid, MatchesBruteForce) {
 TEST(MpsNeighbourGrid, LatticePairsAtTheRadiusMatchBruteForce) {
   for (const double radius : {0.02 + 1e-12, 0.02 - 1e-12, std::sqrt(0.0002) + 1e-12, std::hypot(0.02, 0.01) + 1e-12}) {
     std::vector<double> x, y;
-    for (int j = 0; j < 12; ++j)
-      for (int i = 0; i < 15; ++i) {
-        x.push_back(0.01 * i);
-        y.push_back(0.01 * j);
-      }
+    lattice(15, 12, x, y);
     NeighbourGrid grid;
     NeighbourList list;
     grid.build(x, y, radius, list);
@@ -108,11 +117,7 @@ TEST(MpsNeighbourGrid, RebuildsAfterThePairCountShrinksAndGrows) {
 // in ascending index order: the pressure matrix rows then need almost no sorting.
 TEST(MpsNeighbourGrid, CellOrderedParticlesListAscending) {
   std::vector<double> x, y;
-  for (int j = 0; j < 20; ++j)
-    for (int i = 0; i < 30; ++i) {
-      x.push_back(0.01 * i);
-      y.push_back(0.01 * j);
-    }
+  lattice(30, 20, x, y);
   NeighbourGrid grid;
   std::vector<std::int32_t> order;
   grid.cell_order(x, y, 0.031, order);
