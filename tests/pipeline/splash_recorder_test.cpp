@@ -67,10 +67,15 @@ TEST(Splash, LeavesOutWhatTouchesTheBodyOrAWall) {
   off.clearance = -1;
   EXPECT_FALSE(select_splash(f, off, body, out).ok());
   EXPECT_TRUE(out.empty());
+  ParticleFrame no_l0 = f;
+  no_l0.l0 = 0;
+  EXPECT_NE(select_splash(no_l0, {}, body, out).message().find("l0"), std::string::npos);
+  EXPECT_TRUE(out.empty());
 }
 
 TEST(Splash, BadInput) {
   ParticleFrame f;
+  f.l0 = 0.02;
   add_particle(f, ParticleType::fluid, 0, 0, 0, 0, 0.5f);
   add_particle(f, ParticleType::fluid, 1, 0, 0, 0, 0.5f);
   const std::vector<uint8_t> none(2, 0);

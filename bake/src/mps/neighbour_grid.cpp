@@ -3,6 +3,7 @@
 #include "breakwave/bake/mps/neighbour_grid.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <cstddef>
 
@@ -59,13 +60,15 @@ void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>&
 // the count up to particle i, relative to begin. The buffers keep their length from the last
 // build as room to write into (only their growth is value-initialised); returns the pair
 // count. dx, dy are stored so that the pair geometry later reads contiguous arrays instead
-// of gathering positions; they are the same doubles as x[j] - x[i].
+// of gathering positions; they are the same doubles as x[j] - x[i]. With `listed`, only the
+// particles flagged there get a row; null lists all.
 std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vector<double>& y, double r2,
                                    std::size_t begin, std::size_t end, std::vector<std::int32_t>& index,
-                                   std::vector<double>& dx, std::vector<double>& dy, std::int32_t* offset) const {
+                                   std::vector<double>& dx, std::vector<double>& dy, std::int32_t* offset,
+                                   const std::uint8_t* listed) const {
   std::size_t count = 0;
   for (std::size_t i = begin; i < end; ++i) {
-    if (listed_ != nullptr && listed_[i] == 0) {
+    if (listed != nullptr && listed[i] == 0) {
       offset[i + 1] = static_cast<std::int32_t>(count);
       continue;
     }
@@ -113,12 +116,12 @@ void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double
 
 void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double>& y, double radius,
                           const std::vector<std::uint8_t>& listed, NeighbourList& out) {
+  assert(listed.size() == x.size());
   build_rows(x, y, radius, listed.data(), out);
 }
 
 void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<double>& y, double radius,
                                const std::uint8_t* listed, NeighbourList& out) {
-  listed_ = listed;
   bin(x, y, radius);
   const std::size_t n = x.size();
   const double r2 = radius * radius;
@@ -130,7 +133,7 @@ void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<d
   threads = omp_get_max_threads();
 #endif
   if (threads <= 1 || n < 1024) {
-    const std::size_t pairs = collect(x, y, r2, 0, n, out.index, out.dx, out.dy, out.offset.data());
+    const std::size_t pairs = collect(x, y, r2, 0, n, out.index, out.dx, out.dy, out.offset.data(), listed);
     out.index.resize(pairs);
     out.dx.resize(pairs);
     out.dy.resize(pairs);
@@ -147,7 +150,7 @@ void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<d
     const auto parts = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
     Pairs& mine = chunks_[t];
-    const std::size_t count = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data());
+    const std::size_t count = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data(), listed);
     chunk_base_[t + 1] = count;
 #pragma omp barrier
 #pragma omp single

@@ -66,9 +66,10 @@ Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<
   dvy_.assign(n, 0.0);
   n_start_.assign(n, 0.0);
   near_.assign(n, 0);
-  cinv_xx_.assign(n, 2.0);
-  cinv_xy_.assign(n, 0.0);
-  cinv_yy_.assign(n, 2.0);
+  cinv_xx_.resize(n);  // written by corrective_matrices() before any use
+  cinv_xy_.resize(n);
+  cinv_yy_.resize(n);
+  cdet_.resize(n);
   surface_.assign(n, 0);
   by_density_.assign(n, 0);
   fluid_count_ = particles_.count(ParticleType::fluid);

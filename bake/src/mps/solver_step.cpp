@@ -277,6 +277,7 @@ void Solver::mark_free_surface() {
 // model's d/n0) for the pmin gradient, for walls, and where C_i is nearly singular (a droplet
 // with one or two neighbours). Shared by the divergence of the mixed source and the gradient,
 // so that the projection's divergence and gradient models match (see solve_pressure()).
+// cdet_ keeps det C_i where C_i^-1 is used, 0 elsewhere.
 void Solver::corrective_matrices() {
   const Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
@@ -289,6 +290,7 @@ void Solver::corrective_matrices() {
     const std::size_t i = u(ii);
     cinv_xx_[i] = cinv_yy_[i] = kDim;
     cinv_xy_[i] = 0.0;
+    cdet_[i] = 0.0;
     if (!corrected || p.type[i] != ParticleType::fluid) continue;
     double cxx = 0.0, cxy = 0.0, cyy = 0.0;
     const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
@@ -304,6 +306,7 @@ void Solver::corrective_matrices() {
     }
     const double det = (cxx * cyy - cxy * cxy) / (n0 * n0);
     if (det < kMinDet) continue;
+    cdet_[i] = det;
     cinv_xx_[i] = cyy / (n0 * det);
     cinv_xy_[i] = -cxy / (n0 * det);
     cinv_yy_[i] = cxx / (n0 * det);
@@ -326,7 +329,9 @@ Status Solver::solve_pressure(double dt) {
   const double rho = settings_.rho;
   const double gamma = settings_.relaxation;
   const bool mixed = settings_.source == SourceTerm::mixed;
-  const bool corrected_div = settings_.divergence == DivergenceModel::corrected;
+  // The corrected divergence follows the gradient model; with the pmin gradient it is plain.
+  const bool corrected_div =
+      settings_.divergence == DivergenceModel::corrected && settings_.gradient == GradientModel::corrected;
   // At 0.2 (the gradient's trust level) a particle leaves the beach at t = 5.5 s.
   constexpr double kDivergenceTrust = 0.4;
   const double density_gamma = mixed ? gamma : (gamma > 0.0 ? gamma : 1.0);
@@ -361,9 +366,7 @@ Status Solver::solve_pressure(double dt) {
     if (mixed) {
       // Only pairs inside re_density have a gradient vector (r w / r^2 = 0 beyond).
       const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
-      // det C^-1 = 1 / det C: d^2 in a full lattice.
-      const double det_inv = cinv_xx_[i] * cinv_yy_[i] - cinv_xy_[i] * cinv_xy_[i];
-      if (corrected_div && p.type[i] == ParticleType::fluid && det_inv <= kDim * kDim / kDivergenceTrust) {
+      if (corrected_div && p.type[i] == ParticleType::fluid) {
         // The velocity gradient with the gradient model's C_i^-1, dummies masked as there:
         // div u = (1/n0) sum_ab M_ab Cinv_ba, M = sum (u_j - u_i) e_j^T. With the plain
         // divergence (d/n0) against the corrected gradient, the correction on a truncated
@@ -371,7 +374,11 @@ Status Solver::solve_pressure(double dt) {
         // answers, by up to C^-1 / d = 2 (dam-break front 0.045 ahead of the K&O MPS curve
         // over five runs, 0.020 with this; issue 3). A stretched stencil (a jet or sheet not
         // flagged as surface) would amplify its divergence into a pressure spike: only
-        // stencils with det C at least kDivergenceTrust of a full lattice's use it.
+        // stencils with det C at least kDivergenceTrust of a full lattice's (1/d^2) use
+        // C_i^-1, the others d I, the plain model's factor, with the dummies masked alike.
+        const bool trusted = cdet_[i] >= kDivergenceTrust / (kDim * kDim);
+        const double cxx = trusted ? cinv_xx_[i] : kDim, cxy = trusted ? cinv_xy_[i] : 0.0;
+        const double cyy = trusted ? cinv_yy_[i] : kDim;
         double mxx = 0.0, mxy = 0.0, myx = 0.0, myy = 0.0;
         for (std::size_t k = begin; k < end; ++k) {
           const auto j = static_cast<std::size_t>(inner_j_[k]);
@@ -383,7 +390,7 @@ Status Solver::solve_pressure(double dt) {
           myx += uy * ex;
           myy += uy * ey;
         }
-        src -= rho / dt / n0 * (mxx * cinv_xx_[i] + mxy * cinv_xy_[i] + myx * cinv_xy_[i] + myy * cinv_yy_[i]);
+        src -= rho / dt / n0 * (mxx * cxx + mxy * cxy + myx * cxy + myy * cyy);
       } else {
         double div = 0.0;
         for (std::size_t k = begin; k < end; ++k) {

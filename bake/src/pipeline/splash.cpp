@@ -14,7 +14,7 @@ namespace {
 // cells, so each blocker looks at the 3 x 3 cells around it.
 void keep_airborne(const ParticleFrame& frame, std::span<const uint8_t> in_body, float reach,
                    std::vector<size_t>& candidates) {
-  if (candidates.empty() || !(reach > 0)) return;
+  if (candidates.empty() || reach == 0) return;
   float x0 = frame.x[candidates[0]], y0 = frame.y[candidates[0]], x1 = x0, y1 = y0;
   for (size_t c : candidates) {
     x0 = std::min(x0, frame.x[c]);
@@ -37,7 +37,8 @@ void keep_airborne(const ParticleFrame& frame, std::span<const uint8_t> in_body,
   for (size_t k = 0; k < frame.size(); ++k) {
     if (frame.type[k] == ParticleType::fluid && in_body[k] == 0) continue;
     const float x = frame.x[k], y = frame.y[k];
-    if (x < x0 - reach || x > x1 + reach || y < y0 - reach || y > y1 + reach) continue;
+    // Written so that a blocker at NaN (walls are not checked for finite values) is skipped.
+    if (!(x >= x0 - reach && x <= x1 + reach && y >= y0 - reach && y <= y1 + reach)) continue;
     const int cx = static_cast<int>(std::floor((x - x0) / size)), cy = static_cast<int>(std::floor((y - y0) / size));
     for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny - 1); ++jy)
       for (int jx = std::max(cx - 1, 0); jx <= std::min(cx + 1, nx - 1); ++jx)
@@ -66,6 +67,8 @@ Status select_splash(const ParticleFrame& frame, const SplashSettings& settings,
   if (!(settings.max_density_ratio > 0 && settings.max_density_ratio <= 1))
     return bad("max_density_ratio must be in (0, 1]");
   if (!(settings.clearance >= 0 && std::isfinite(settings.clearance))) return bad("clearance must be 0 or more");
+  if (settings.clearance > 0 && !(frame.l0 > 0 && std::isfinite(frame.l0)))
+    return bad("the frame's l0 must be positive for the clearance");
   std::vector<size_t> candidates;
   for (size_t k = 0; k < frame.size(); ++k) {
     if (frame.type[k] != ParticleType::fluid) continue;

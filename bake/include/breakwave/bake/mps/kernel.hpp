@@ -32,7 +32,8 @@ inline double weight_inverse(double inv_r, double re) {
 #if defined(__SSE2__)
 // The two above for two pairs at once (GCC does not vectorise the scalar loops: sqrt may set
 // errno and a division under r > 0 may trap). The lanes do the scalar operations, IEEE-exact,
-// so either lane's value is the scalar function's.
+// so either lane's value is the scalar function's, except that a pair closer than 1e-150
+// (r^2 < 1e-300, never met at particle spacings) gets 1e150 instead of 1/r.
 inline __m128d inverse_distance(__m128d dx, __m128d dy) {
   const __m128d r2 = _mm_add_pd(_mm_mul_pd(dx, dx), _mm_mul_pd(dy, dy));
   // The max keeps the division finite where r = 0; the mask then gives 0 there.

@@ -38,7 +38,7 @@ class NeighbourGrid {
   };
   std::size_t collect(const std::vector<double>& x, const std::vector<double>& y, double r2, std::size_t begin,
                       std::size_t end, std::vector<std::int32_t>& index, std::vector<double>& dx,
-                      std::vector<double>& dy, std::int32_t* offset) const;
+                      std::vector<double>& dy, std::int32_t* offset, const std::uint8_t* listed) const;
   void build_rows(const std::vector<double>& x, const std::vector<double>& y, double radius,
                   const std::uint8_t* listed, NeighbourList& out);
 
@@ -49,7 +49,6 @@ class NeighbourGrid {
   std::vector<std::int32_t> sorted_;       // particles grouped by cell
   std::vector<double> sorted_x_, sorted_y_;  // their positions, contiguous per grid row
   std::vector<std::int32_t> cursor_;       // fill position per cell during binning
-  const std::uint8_t* listed_ = nullptr;   // rows wanted during a build; null: all
   std::vector<Pairs> chunks_;              // per-thread lists (OpenMP build)
   std::vector<std::size_t> chunk_base_;    // where each thread's list starts
 };

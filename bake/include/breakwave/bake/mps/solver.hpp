@@ -96,6 +96,7 @@ class Solver {
   std::vector<double> list_x_, list_y_;  // positions the neighbour list was built at
   // C_i^-1 (symmetric: xx, xy, yy) of the corrected gradient and divergence; d I elsewhere.
   std::vector<double> cinv_xx_, cinv_xy_, cinv_yy_;
+  std::vector<double> cdet_;  // det C_i where C_i^-1 is used, else 0
   std::vector<std::uint8_t> listed_;      // which particles get a row: see build_list()
   std::vector<std::uint8_t> surface_;
   std::vector<std::uint8_t> by_density_;  // free surface by n* or the neighbour count

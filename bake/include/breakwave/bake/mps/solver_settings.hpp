@@ -21,8 +21,9 @@ enum class GradientModel : std::uint8_t {
 // Velocity divergence in the mixed source term.
 enum class DivergenceModel : std::uint8_t {
   plain,      // (d/n0) sum (u_j - u_i).(r_j - r_i) w / r^2
-  corrected,  // with the corrected gradient's C_i^-1 on fluid rows where det C_i is at least
-              // 0.4 of a full lattice's: it matches the corrected gradient, so the projection
+  corrected,  // on fluid rows the corrected gradient's form, dummies masked: C_i^-1 where
+              // det C_i is at least 0.4 of a full lattice's, d I elsewhere (with the pmin
+              // gradient: plain everywhere). It matches the corrected gradient, so the projection
               // does not overshoot on truncated stencils. Dam-break front 0.015 from the K&O MPS
               // curve (plain 0.050), hydrostatic RMS 1.11 % (1.05 %; worst step 7.8 %, 3.7 %);
               // but the beach overturns over the flat bed (2 frames) with 27 splash candidates

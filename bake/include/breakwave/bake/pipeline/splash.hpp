@@ -31,7 +31,8 @@ struct SplashSettings {
 // higher). Outside the body: about 20 per frame (tests/bake/beach_validation_test.cpp), fewer
 // once those touching the body or a wall are left out (SplashSettings::clearance, with the
 // frame's l0). Inconsistent arrays, a mask of another size, a non-finite value on a fluid
-// particle, a threshold outside (0, 1] or a negative clearance give invalid_argument, `out` empty.
+// particle, a threshold outside (0, 1], a negative clearance or, with a clearance, a frame
+// without a positive l0 give invalid_argument, `out` empty.
 Status select_splash(const ParticleFrame& frame, const SplashSettings& settings, std::span<const uint8_t> in_body,
                      std::vector<SplashParticle>& out);
 
