@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 # OpenMP threads that spin on a shared 2-core machine slow the solver up to 10x, while a
 # passive wait turns every barrier into a futex sleep. A short spin before sleeping is as fast
 # as libgomp's default spin on an idle machine (beach, 2 threads: 5.7 s against 5.3-6.0 s for
-# 2500 steps, 6.0-6.4 s passive) at the CPU time of the passive wait.
+# 2500 steps, 6.0-6.4 s passive), with 8.2-8.3 s of CPU against 6.8-7.1 passive and 10.5-11.8
+# spinning (docs/performance.md).
 export GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-10000}
 ./scripts/build.sh
 mkdir -p out

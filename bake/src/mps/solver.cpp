@@ -66,7 +66,7 @@ Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<
   dvy_.assign(n, 0.0);
   n_start_.assign(n, 0.0);
   near_.assign(n, 0);
-  cinv_xx_.resize(n);  // written by corrective_matrices() before any use
+  cinv_xx_.resize(n);  // written by corrective_matrix() before any use
   cinv_xy_.resize(n);
   cinv_yy_.resize(n);
   cdet_.resize(n);
@@ -135,6 +135,10 @@ void Solver::reorder() {
   permute(p.p);
   permute(p.n);
   permute(surface_);
+  // Rows only for particles a phase reads one of: a dummy has no equation of its own (in the
+  // beach, 767 of 2819 rows). Types change only here.
+  listed_.resize(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) listed_[i] = p.type[i] != ParticleType::dummy ? 1 : 0;
   build_list();
 }
 
@@ -142,14 +146,10 @@ void Solver::reorder() {
 double Solver::list_radius() const { return std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0; }
 
 // The list at the present positions, which are kept so that list_is_stale() can bound how
-// far the particles have moved since. Dummy particles get no row (they are still the
-// neighbours of others): no phase reads one, as a dummy has no equation of its own. In
-// the beach that is 767 of 2819 rows.
+// far the particles have moved since. Dummy particles get no row (listed_, set in
+// reorder()); they are still the neighbours of others.
 void Solver::build_list() {
-  const Particles& p = particles_;
-  listed_.resize(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) listed_[i] = p.type[i] != ParticleType::dummy ? 1 : 0;
-  grid_.build(p.x, p.y, list_radius(), listed_, neighbours_);
+  grid_.build(particles_.x, particles_.y, list_radius(), listed_, neighbours_);
   list_x_ = particles_.x;  // same length every time: no allocation after the first
   list_y_ = particles_.y;
 }

@@ -34,7 +34,6 @@ Status Solver::step() {
   last_.collisions = collide(dt);
   build_list();
   number_density();
-  corrective_matrices();
   if (Status s = solve_pressure(dt); !s.ok()) return s;
   correct_velocity(dt);
   double vmax2 = 0.0;
@@ -175,7 +174,7 @@ int Solver::collide(double dt) {
 // gradient vectors (r_j - r_i) w / r^2, compacted at the start of i's range. Every entry is
 // written and only the inner ones are kept: no branch on w > 0. With SSE2 two entries at a
 // time, the sum still in list order, so the values are the scalar loop's. Then the
-// free-surface criteria of n and of the neighbour count.
+// free-surface criteria of n and of the neighbour count, and C_i^-1 (corrective_matrix()).
 void Solver::number_density() {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
@@ -234,6 +233,7 @@ void Solver::number_density() {
     p.n[i] = sum;
     near_[i] = static_cast<std::int32_t>(m - begin);
     by_density_[i] = p.type[i] == ParticleType::dummy || sum < limit || double(near_[i]) < min_count ? 1 : 0;
+    corrective_matrix(i);  // over the inner pairs just written, while they are in cache
   }
 }
 
@@ -272,45 +272,39 @@ void Solver::mark_free_surface() {
   last_.surface_particles = count;
 }
 
-// C_i^-1 of the corrected gradient (Khayyer & Gotoh 2011) for every fluid particle, with
+// C_i^-1 of the corrected gradient (Khayyer & Gotoh 2011) for a fluid particle, with
 // C_i = (1/n0) sum w r r^T / r^2 over the non-dummy pairs inside re_density; d I (the plain
 // model's d/n0) for the pmin gradient, for walls, and where C_i is nearly singular (a droplet
 // with one or two neighbours). Shared by the divergence of the mixed source and the gradient,
 // so that the projection's divergence and gradient models match (see solve_pressure()).
 // cdet_ keeps det C_i where C_i^-1 is used, 0 elsewhere.
-void Solver::corrective_matrices() {
+void Solver::corrective_matrix(std::size_t i) {
   const Particles& p = particles_;
-  const Index n = static_cast<Index>(p.size());
   const double n0 = lattice_.n0_density;
-  const bool corrected = settings_.gradient == GradientModel::corrected;
   // det C of a full lattice is 1/d^2; trust C^-1 down to a fifth of that.
   constexpr double kMinDet = 0.2 / (kDim * kDim);
-#pragma omp parallel for schedule(static)
-  for (Index ii = 0; ii < n; ++ii) {
-    const std::size_t i = u(ii);
-    cinv_xx_[i] = cinv_yy_[i] = kDim;
-    cinv_xy_[i] = 0.0;
-    cdet_[i] = 0.0;
-    if (!corrected || p.type[i] != ParticleType::fluid) continue;
-    double cxx = 0.0, cxy = 0.0, cyy = 0.0;
-    const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
-    for (std::size_t k = begin; k < end; ++k) {
-      const auto j = static_cast<std::size_t>(inner_j_[k]);
-      const double mask = p.type[j] != ParticleType::dummy ? 1.0 : 0.0;
-      const double ex = mask * inner_gx_[k], ey = mask * inner_gy_[k];
-      // The list was built at these positions, so these are its dx, dy.
-      const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
-      cxx += ex * dx;  // w dx dx / r^2
-      cxy += ex * dy;
-      cyy += ey * dy;
-    }
-    const double det = (cxx * cyy - cxy * cxy) / (n0 * n0);
-    if (det < kMinDet) continue;
-    cdet_[i] = det;
-    cinv_xx_[i] = cyy / (n0 * det);
-    cinv_xy_[i] = -cxy / (n0 * det);
-    cinv_yy_[i] = cxx / (n0 * det);
+  cinv_xx_[i] = cinv_yy_[i] = kDim;
+  cinv_xy_[i] = 0.0;
+  cdet_[i] = 0.0;
+  if (settings_.gradient != GradientModel::corrected || p.type[i] != ParticleType::fluid) return;
+  double cxx = 0.0, cxy = 0.0, cyy = 0.0;
+  const auto begin = u(neighbours_.offset[i]), end = begin + u(near_[i]);
+  for (std::size_t k = begin; k < end; ++k) {
+    const auto j = static_cast<std::size_t>(inner_j_[k]);
+    const double mask = p.type[j] != ParticleType::dummy ? 1.0 : 0.0;
+    const double ex = mask * inner_gx_[k], ey = mask * inner_gy_[k];
+    // The list was built at these positions, so these are its dx, dy.
+    const double dx = p.x[j] - p.x[i], dy = p.y[j] - p.y[i];
+    cxx += ex * dx;  // w dx dx / r^2
+    cxy += ex * dy;
+    cyy += ey * dy;
   }
+  const double det = (cxx * cyy - cxy * cxy) / (n0 * n0);
+  if (det < kMinDet) return;
+  cdet_[i] = det;
+  cinv_xx_[i] = cyy / (n0 * det);
+  cinv_xy_[i] = -cxy / (n0 * det);
+  cinv_yy_[i] = cxx / (n0 * det);
 }
 
 // Source of the PPE (A = -laplacian): standard (gamma rho/dt^2)(n* - n0)/n0, or the mixed
@@ -429,7 +423,7 @@ Status Solver::solve_pressure(double dt) {
 // surface row sinks onto the row below. The corrected model uses C_i^-1 (Khayyer & Gotoh
 // 2011), which is exact for a linear pressure on any stencil that spans the plane; where C_i
 // is nearly singular (a droplet with one or two neighbours) it falls back to d I (both from
-// corrective_matrices()).
+// corrective_matrix()).
 void Solver::correct_velocity(double dt) {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());

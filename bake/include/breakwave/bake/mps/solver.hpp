@@ -68,7 +68,7 @@ class Solver {
   void number_density();
   std::uint8_t surface_flag(std::size_t i) const;
   void mark_free_surface();
-  void corrective_matrices();
+  void corrective_matrix(std::size_t i);
   Status solve_pressure(double dt);
   void correct_velocity(double dt);
   Status check_state() const;
