@@ -24,6 +24,16 @@ void lattice(int columns, int rows, std::vector<double>& x, std::vector<double>&
     }
 }
 
+// The particles closer than radius to particle i, in index order, by testing every one.
+std::vector<int> brute_force_neighbours(const std::vector<double>& x, const std::vector<double>& y, std::size_t i,
+                                        double radius) {
+  std::vector<int> near;
+  for (std::size_t j = 0; j < x.size(); ++j)
+    if (j != i && (x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]) < radius * radius)
+      near.push_back(static_cast<int>(j));
+  return near;
+}
+
 }  // namespace
 
 TEST(MpsNeighbourGrid, MatchesBruteForce) {
@@ -42,10 +52,7 @@ TEST(MpsNeighbourGrid, MatchesBruteForce) {
     ASSERT_EQ(list.offset.size(), x.size() + 1);
     for (std::size_t i = 0; i < x.size(); ++i) {
       std::vector<int> got(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
-      std::vector<int> want;
-      for (std::size_t j = 0; j < x.size(); ++j)
-        if (j != i && (x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]) < radius * radius)
-          want.push_back(static_cast<int>(j));
+      const std::vector<int> want = brute_force_neighbours(x, y, i, radius);
       std::sort(got.begin(), got.end());
       ASSERT_EQ(got, want) << "particle " << i;
       // Each entry carries the pair's offset, the very doubles x_j - x_i, y_j - y_i.
@@ -70,10 +77,7 @@ TEST(MpsNeighbourGrid, LatticePairsAtTheRadiusMatchBruteForce) {
     grid.build(x, y, radius, list);
     for (std::size_t i = 0; i < x.size(); ++i) {
       std::vector<int> got(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
-      std::vector<int> want;
-      for (std::size_t j = 0; j < x.size(); ++j)
-        if (j != i && (x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]) < radius * radius)
-          want.push_back(static_cast<int>(j));
+      const std::vector<int> want = brute_force_neighbours(x, y, i, radius);
       std::sort(got.begin(), got.end());
       ASSERT_EQ(got, want) << "particle " << i << ", radius " << radius;
     }
@@ -98,10 +102,7 @@ TEST(MpsNeighbourGrid, RebuildsAfterThePairCountShrinksAndGrows) {
     grid.build(x, y, radius, list);
     std::size_t pairs = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      std::vector<int> want;
-      for (std::size_t j = 0; j < x.size(); ++j)
-        if (j != i && (x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]) < radius * radius)
-          want.push_back(static_cast<int>(j));
+      const std::vector<int> want = brute_force_neighbours(x, y, i, radius);
       std::vector<int> got(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
       std::sort(got.begin(), got.end());
       ASSERT_EQ(got, want) << "span " << span << ", particle " << i;
