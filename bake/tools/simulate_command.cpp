@@ -83,6 +83,8 @@ int run_simulate(const SimulateOptions& o) {
                "%.3f s (%.3f ms/step), %zu snapshots in %s\n",
                s.name.c_str(), static_cast<long long>(solver.step_count()), solver.particles().size(), solver.fluid_count(),
                solver.max_courant(), iterations / steps, seconds, 1e3 * seconds / steps, series.count(), o.out.c_str());
+  if (solver.escaped_count() > 0)
+    std::fprintf(stderr, "%s: %zu fluid particles left the tank and were removed\n", s.name.c_str(), solver.escaped_count());
   return 0;
 }
 

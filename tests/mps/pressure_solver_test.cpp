@@ -22,6 +22,9 @@ using namespace breakwave::bake::mps;
 
 namespace {
 
+constexpr Preconditioner kPreconditioners[] = {Preconditioner::incomplete_cholesky, Preconditioner::jacobi,
+                                               Preconditioner::modified_incomplete_cholesky};
+
 // A block of fluid (16 x 12 unless told) on a floor of one wall and two dummy rows; the top
 // fluid row is the free surface. b varies over the block so that p is not a multiple of one
 // mode.
@@ -78,7 +81,7 @@ struct Problem {
 
 TEST(MpsPressureSolver, MeetsToleranceOnTrueResidual) {
   const Problem pb;
-  for (const Preconditioner pc : {Preconditioner::incomplete_cholesky, Preconditioner::jacobi}) {
+  for (const Preconditioner pc : kPreconditioners) {
     SolverSettings settings;
     settings.tolerance = 1e-8;
     settings.preconditioner = pc;
@@ -102,17 +105,19 @@ TEST(MpsPressureSolver, MeetsToleranceOnTrueResidual) {
 
 TEST(MpsPressureSolver, IncompleteCholeskyNeedsFewerIterationsThanJacobi) {
   const Problem pb;
-  int iterations[2] = {};
-  for (const Preconditioner pc : {Preconditioner::incomplete_cholesky, Preconditioner::jacobi}) {
+  int iterations[3] = {};
+  for (const Preconditioner pc : kPreconditioners) {
     SolverSettings settings;
     settings.preconditioner = pc;
     PressureSolver solver;
     std::vector<double> p(pb.particles.size(), 0.0);
     const PoissonResult res = solver.solve(pb.particles, pb.neighbours, pb.weight_l, pb.surface, pb.source, pb.c, settings, p);
     ASSERT_TRUE(res.converged);
-    iterations[pc == Preconditioner::jacobi] = res.iterations;
+    iterations[static_cast<int>(pc)] = res.iterations;
   }
-  EXPECT_LT(iterations[0], iterations[1]);
+  const int jacobi = iterations[static_cast<int>(Preconditioner::jacobi)];
+  EXPECT_LT(iterations[static_cast<int>(Preconditioner::incomplete_cholesky)], jacobi);
+  EXPECT_LT(iterations[static_cast<int>(Preconditioner::modified_incomplete_cholesky)], jacobi);
 }
 
 TEST(MpsPressureSolver, WarmStartFromSolutionNeedsNoIteration) {
@@ -132,12 +137,12 @@ TEST(MpsPressureSolver, WarmStartFromSolutionNeedsNoIteration) {
 
 #ifdef _OPENMP
 // One, two or three threads (the assembly splits its rows between them) must give the
-// same pressure bit for bit, and with it the same iterations, for both preconditioners and
+// same pressure bit for bit, and with it the same iterations, for every preconditioner and
 // also when the solve stops at max_iterations; the wide block has about 1200 rows.
 TEST(MpsPressureSolver, ResultDoesNotDependOnThreadCount) {
   const int saved = omp_get_max_threads();
   for (const int columns : {16, 100})
-  for (const Preconditioner pc : {Preconditioner::incomplete_cholesky, Preconditioner::jacobi}) {
+  for (const Preconditioner pc : kPreconditioners) {
     const Problem pb(columns);
     for (const int max_iterations : {2000, 3}) {
       SolverSettings settings;

@@ -131,6 +131,8 @@ TEST(MpsSolver, PoissonNotConvergedIsClearError) {
   EXPECT_NE(st.message().find("step 1"), std::string::npos) << st.message();
 }
 
+// The only fluid particle leaving the domain is more than max_escaped_fraction (0.01) of
+// the fluid: a failure naming the particle.
 TEST(MpsSolver, ParticleLeavingDomainIsClearError) {
   mps::Particles p;
   p.push(ParticleType::fluid, 0.0, 0.0);
@@ -151,6 +153,46 @@ TEST(MpsSolver, ParticleLeavingDomainIsClearError) {
   EXPECT_LT(steps, 10);
   EXPECT_NE(st.message().find("left the domain"), std::string::npos) << st.message();
   EXPECT_NE(st.message().find("particle 0"), std::string::npos) << st.message();
+}
+
+// One of two fluid particles leaves the domain: it is removed, counted, and the other one
+// goes on (with its id) in the later steps.
+TEST(MpsSolver, FluidLeavingDomainIsRemovedWithinTheLimit) {
+  mps::Particles p;
+  p.push(ParticleType::fluid, 0.0, 0.0);
+  p.push(ParticleType::fluid, 0.0, 0.3);  // out of reach of the first one's path
+  p.vx[0] = 10.0;
+  mps::SolverSettings settings;
+  settings.dt = 0.01;
+  settings.gy = 0.0;
+  settings.domain_min_x = -1.0;
+  settings.domain_max_x = 0.5;
+  settings.max_escaped_fraction = 0.5;
+  auto s = mps::Solver::create(settings, p);
+  ASSERT_TRUE(s.ok());
+  mps::Solver& solver = *s.value();
+  int removed_at = -1;
+  for (int step = 0; step < 20; ++step) {
+    const breakwave::Status st = solver.step();
+    ASSERT_TRUE(st.ok()) << st.message();
+    if (solver.last_step().escaped > 0) removed_at = step;
+  }
+  EXPECT_EQ(removed_at, 5);  // x = 0.1 (k + 1) passes 0.5 in the sixth step
+  EXPECT_EQ(solver.escaped_count(), 1u);
+  EXPECT_EQ(solver.fluid_count(), 1u);
+  ASSERT_EQ(solver.particles().size(), 1u);
+  EXPECT_EQ(solver.particles().id[0], 1);
+  EXPECT_NEAR(solver.particles().y[0], 0.3, 1e-12);
+}
+
+TEST(MpsSolver, ParticleStartingOutsideTheDomainIsRejected) {
+  mps::Particles p;
+  p.push(ParticleType::fluid, 0.0, 0.0);
+  mps::SolverSettings settings;
+  settings.domain_max_x = -0.5;
+  auto s = mps::Solver::create(settings, p);
+  ASSERT_FALSE(s.ok());
+  EXPECT_NE(s.status().message().find("outside the domain"), std::string::npos) << s.status().message();
 }
 
 TEST(MpsSolver, NonFiniteVelocityIsClearError) {

@@ -110,6 +110,7 @@ Result<BakeOutput> run_bake(const Scene& scene, const BakeSettings& settings,
   }
   report.steps = solver.step_count();
   report.simulated_time = solver.time();
+  report.escaped = solver.escaped_count();
   report.frames_recorded = recorder.frame_count();
 
   tell(BakePhase::loop);

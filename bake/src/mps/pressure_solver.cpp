@@ -30,12 +30,20 @@ struct PressureSolver::Impl {
   std::vector<float> f;
   std::vector<double> inv_diag, dense;
   std::vector<int> cursor;
+  // Modified IC, Eisenstat form (see pcg_eisenstat()): the scaled off-diagonals
+  // L^_ij = s_i A_ij s_j in a's layout, s_i = 1 / sqrt(d_i), and E^_i = 2 - s_i^2 A_ii.
+  std::vector<double> lhat, scale, e_hat, upper_sum;
+  Eigen::VectorXd t, u;
   int rows = 0;                 // unknowns: the leading rows and columns of a
   bool ic = true;
 
   bool factor_ic0();  // false if the pattern of A is not symmetric
+  bool factor_mic();  // false if the pattern of A is not symmetric
   void apply(const double* in, double* out) const;
+  void upper_sweep(const double* in, double* out) const;
+  double eisenstat_multiply(const double* in, double* out);
   PoissonResult pcg(const SolverSettings& settings);
+  PoissonResult pcg_eisenstat(const SolverSettings& settings);
 };
 
 PressureSolver::PressureSolver() : impl_(new Impl) {}
@@ -98,6 +106,92 @@ bool PressureSolver::Impl::factor_ic0() {
     inv_diag[static_cast<std::size_t>(i)] = 1.0 / std::sqrt(dsum > 1e-300 ? dsum : 1e-300);
   }
   return true;
+}
+
+// Modified incomplete Cholesky whose off-diagonals are A's own, so that only the diagonal
+// is computed (MIC(0) as Bridson, "Fluid Simulation for Computer Graphics", 2nd ed., ch. 5,
+// gives it for the grid Poisson matrix, here for any sparse A, with his tau = 0.97 and safety
+// factor 0.25): M = (D + L) D^-1 (D + L^T) with L the strict lower triangle of A
+// and d_i = A_ii - sum_{j<i} (A_ij / d_j) (A_ij + tau (U_j - A_ij)), U_j the sum of row j's
+// entries right of its diagonal. tau = 1 would keep M's row sums equal to A's, the fill that
+// eliminating j drops from row i moving onto its diagonal; tau = 0 is the plain diagonal IC.
+// Beach to t = 2.5 s, Poisson iterations per step: IC(0) 15.9, tau 0 28.2, 0.9 19.0,
+// 0.95 17.3, 0.97 16.9, 0.99 19.0, 1.0 24.4. A d_i below a quarter of A_ii (a row that the
+// compensation would nearly cancel) falls back to A_ii, as Bridson does.
+bool PressureSolver::Impl::factor_mic() {
+  constexpr double tau = 0.97, floor = 0.25;
+  const int n = rows;
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* value = a.valuePtr();
+  const auto un = static_cast<std::size_t>(n);
+  upper_sum.resize(un);
+  scale.resize(un);
+  e_hat.resize(un);
+  lhat.resize(static_cast<std::size_t>(outer[n]));
+  cursor.resize(un);
+  for (int i = 0; i < n; ++i) cursor[static_cast<std::size_t>(i)] = diag_at[static_cast<std::size_t>(i)] + 1;
+  double* sc = scale.data();
+  double* us = upper_sum.data();
+  double* lv = lhat.data();
+  for (int i = 0; i < n; ++i) {
+    const int lo = outer[i], di = diag_at[static_cast<std::size_t>(i)], hi = outer[i + 1];
+    double upper = 0.0;
+    for (int k = di + 1; k < hi; ++k) upper += value[k];
+    us[i] = upper;
+    const double aii = value[di];
+    double dii = aii;
+    for (int k = lo; k < di; ++k) {
+      const int j = inner[k];
+      dii -= value[k] * sc[j] * sc[j] * (value[k] + tau * (us[j] - value[k]));
+    }
+    if (!(dii >= floor * aii)) dii = aii;
+    const double si = 1.0 / std::sqrt(dii);
+    sc[i] = si;
+    e_hat[static_cast<std::size_t>(i)] = 2.0 - aii / dii;
+    lv[di] = 0.0;
+    for (int k = lo; k < di; ++k) {
+      const int j = inner[k];
+      const double l = si * value[k] * sc[j];
+      lv[k] = l;
+      const int mirror = cursor[static_cast<std::size_t>(j)]++;  // entry (j, i): A is symmetric
+      if (mirror >= outer[j + 1] || inner[mirror] != i) return false;
+      lv[mirror] = l;
+    }
+  }
+  return true;
+}
+
+// out = (I + L^T)^-1 in, the back sweep of the scaled factor (unit diagonal).
+void PressureSolver::Impl::upper_sweep(const double* in, double* out) const {
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const int* dpos = diag_at.data();
+  const double* lv = lhat.data();
+  for (int i = rows - 1; i >= 0; --i) out[i] = in[i] - row_dot(lv, inner, out, dpos[i] + 1, outer[i + 1]);
+}
+
+// out = A^ in with A^ = K^-1 S K^-T, K = I + L^ and S = D^-1/2 A D^-1/2 = K + K^T - E^
+// (Eisenstat, SIAM J. Sci. Stat. Comput. 2 (1981) 1-4): A^ v = t + K^-1 (v - E^ t) with
+// t = K^-T v, one back and one forward
+// sweep over half a row each, where the plain preconditioned step also multiplies by A.
+// Returns in . out.
+double PressureSolver::Impl::eisenstat_multiply(const double* in, double* out) {
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const int* dpos = diag_at.data();
+  const double* lv = lhat.data();
+  const double* eh = e_hat.data();
+  double* tp = t.data();
+  double* fw = u.data();
+  upper_sweep(in, tp);
+  double dot = 0.0;
+  for (int i = 0; i < rows; ++i) {
+    fw[i] = in[i] - eh[i] * tp[i] - row_dot(lv, inner, fw, outer[i], dpos[i]);
+    out[i] = tp[i] + fw[i];
+    dot += in[i] * out[i];
+  }
+  return dot;
 }
 
 // out = M^-1 in: for IC(0) L y = in, then L^T out = y, both sweeps gathering along a row
@@ -198,6 +292,92 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
     const double beta = rz_new / rz;
     for (int i = 0; i < n; ++i) dp[i] = zp[i] + beta * dp[i];
     rz = rz_new;
+  }
+  res.iterations = it;
+  res.error = r_norm / b_norm;
+  res.converged = r_norm <= target && std::isfinite(r_norm);
+  return res;
+}
+
+// Conjugate gradient on A^ y^ = K^-1 D^-1/2 b (see eisenstat_multiply()), p = D^-1/2 K^-T y^,
+// warm-started from x. CG's residual r^ = K^-1 D^-1/2 r is not the true one; it stops at
+// |r^| <= |r^_0| tol |b| / |r_0|, then the true |b - A p| is checked and, if still above
+// tol |b|, CG goes on towards a target scaled by the miss.
+PoissonResult PressureSolver::Impl::pcg_eisenstat(const SolverSettings& settings) {
+  const int n = rows;
+  PoissonResult res;
+  const double b_norm = b.head(n).norm();
+  if (b_norm == 0.0) {
+    x.head(n).setZero();
+    res.converged = true;
+    return res;
+  }
+  if (r.size() != x.size()) {
+    r.resize(x.size());
+    z.resize(x.size());
+    d.resize(x.size());
+    q.resize(x.size());
+    t.resize(x.size());
+    u.resize(x.size());
+  }
+  double* xp = x.data();
+  double* rp = r.data();  // the true residual, then r^
+  double* yp = z.data();  // y^
+  double* dp = d.data();
+  double* qp = q.data();
+  const auto true_residual = [&] {
+    multiply(a, n, xp, qp);
+    double rr = 0.0;
+    for (int i = 0; i < n; ++i) rr += (b[i] - qp[i]) * (b[i] - qp[i]);
+    return std::sqrt(rr);
+  };
+  const double target = settings.tolerance * b_norm;
+  multiply(a, n, xp, rp);
+  for (int i = 0; i < n; ++i) rp[i] = b[i] - rp[i];
+  double r_norm = r.head(n).norm();
+  int it = 0;
+  if (r_norm > target) {
+    if (!factor_mic()) {
+      res.error = HUGE_VAL;  // reported as not converged
+      return res;
+    }
+    const int* outer = a.outerIndexPtr();
+    const int* inner = a.innerIndexPtr();
+    const int* dpos = diag_at.data();
+    const double* lv = lhat.data();
+    const double* sc = scale.data();
+    // r^ = K^-1 D^-1/2 r (forward sweep) and y^ = K^T D^1/2 x.
+    double rr = 0.0;
+    for (int i = 0; i < n; ++i) {
+      rp[i] = sc[i] * rp[i] - row_dot(lv, inner, rp, outer[i], dpos[i]);
+      rr += rp[i] * rp[i];
+      qp[i] = xp[i] / sc[i];
+    }
+    for (int i = 0; i < n; ++i) {
+      yp[i] = qp[i] + row_dot(lv, inner, qp, dpos[i] + 1, outer[i + 1]);
+      dp[i] = rp[i];
+    }
+    double goal = std::sqrt(rr) * target / r_norm;
+    for (;;) {
+      while (std::sqrt(rr) > goal && it < settings.max_iterations) {
+        const double alpha = rr / eisenstat_multiply(dp, qp);
+        double rr_new = 0.0;
+        for (int i = 0; i < n; ++i) {
+          yp[i] += alpha * dp[i];
+          rp[i] -= alpha * qp[i];
+          rr_new += rp[i] * rp[i];
+        }
+        const double beta = rr_new / rr;
+        for (int i = 0; i < n; ++i) dp[i] = rp[i] + beta * dp[i];
+        rr = rr_new;
+        ++it;
+      }
+      upper_sweep(yp, xp);
+      for (int i = 0; i < n; ++i) xp[i] *= sc[i];
+      r_norm = true_residual();
+      if (r_norm <= target || it >= settings.max_iterations || !std::isfinite(r_norm) || rr == 0.0) break;
+      goal = std::sqrt(rr) * 0.9 * target / r_norm;
+    }
   }
   res.iterations = it;
   res.error = r_norm / b_norm;
@@ -310,7 +490,9 @@ PoissonResult PressureSolver::solve(const Particles& particles, const NeighbourL
   for (std::size_t row = static_cast<std::size_t>(rows); row < n; ++row) outer[row + 1] = outer[rows];
   m.a.resizeNonZeros(outer[rows]);
 
-  const PoissonResult r = m.pcg(settings);
+  const PoissonResult r = settings.preconditioner == Preconditioner::modified_incomplete_cholesky
+                              ? m.pcg_eisenstat(settings)
+                              : m.pcg(settings);
   for (std::size_t i = 0; i < n; ++i) p[i] = row_of[i] >= 0 ? m.x[row_of[i]] : 0.0;
   return r;
 }

@@ -32,6 +32,7 @@ Status validate(const SolverSettings& s, const Particles& p, std::size_t motions
   if (!(s.collision_distance >= 0.0 && s.collision_distance < 1.0)) return bad("collision_distance must be in [0, 1) l0");
   if (!(s.restitution >= 0.0 && s.restitution <= 1.0)) return bad("restitution must be in [0, 1]");
   if (s.reorder_interval < 0) return bad("reorder_interval must be >= 0");
+  if (!(s.max_escaped_fraction >= 0.0 && s.max_escaped_fraction <= 1.0)) return bad("max_escaped_fraction must be in [0, 1]");
   const std::size_t n = p.size();
   if (p.type.size() != n || p.motion.size() != n || p.x.size() != n || p.y.size() != n || p.x0.size() != n ||
       p.y0.size() != n || p.vx.size() != n || p.vy.size() != n || p.p.size() != n || p.n.size() != n)
@@ -39,6 +40,8 @@ Status validate(const SolverSettings& s, const Particles& p, std::size_t motions
   if (p.count(ParticleType::fluid) == 0) return bad("the scene has no fluid particles");
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i])) return bad("particle " + std::to_string(p.id[i]) + " has a non-finite position");
+    if (p.x[i] < s.domain_min_x || p.x[i] > s.domain_max_x || p.y[i] < s.domain_min_y || p.y[i] > s.domain_max_y)
+      return bad("particle " + std::to_string(p.id[i]) + " starts outside the domain");
     if (p.motion[i] != kStaticWall && (p.motion[i] < 0 || std::size_t(p.motion[i]) >= motions))
       return bad("particle " + std::to_string(p.id[i]) + " refers to a missing wall motion");
   }
@@ -103,23 +106,50 @@ std::string Solver::where(std::size_t i) const {
   return buf;
 }
 
-Status Solver::check_state() const {
+bool Solver::outside_domain(std::size_t i) const {
   const Particles& p = particles_;
+  return p.x[i] < settings_.domain_min_x || p.x[i] > settings_.domain_max_x || p.y[i] < settings_.domain_min_y ||
+         p.y[i] > settings_.domain_max_y;
+}
+
+// Fails on a non-finite value, a wall particle out of the domain or too much fluid lost;
+// removes the fluid particles out of the domain (see SolverSettings::domain_min_x).
+Status Solver::check_state() {
+  const Particles& p = particles_;
+  const double initial_fluid = static_cast<double>(fluid_count_ + escaped_);
+  std::size_t escaped = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
         !std::isfinite(p.p[i]))
       return {StatusCode::internal, "MPS solver: non-finite value at " + where(i)};
-    if (p.x[i] < settings_.domain_min_x || p.x[i] > settings_.domain_max_x || p.y[i] < settings_.domain_min_y ||
-        p.y[i] > settings_.domain_max_y)
-      return {StatusCode::internal, "MPS solver: particle left the domain at " + where(i)};
+    if (!outside_domain(i)) continue;
+    if (p.type[i] != ParticleType::fluid)
+      return {StatusCode::internal, "MPS solver: wall particle left the domain at " + where(i)};
+    ++escaped;
+    if (static_cast<double>(escaped_ + escaped) > settings_.max_escaped_fraction * initial_fluid) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "MPS solver: %zu fluid particles left the domain, more than solver.max_escaped_fraction = %g of the fluid; the last one at ",
+                    escaped_ + escaped, settings_.max_escaped_fraction);
+      return {StatusCode::internal, buf + where(i)};
+    }
   }
+  if (escaped == 0) return Status::Ok();
+  last_.escaped = static_cast<int>(escaped);
+  escaped_ += escaped;
+  fluid_count_ -= escaped;
+  reorder();  // drops them
   return Status::Ok();
 }
 
+// Memory in the grid's cell order, less the fluid particles out of the domain (removed).
 void Solver::reorder() {
   grid_.cell_order(particles_.x, particles_.y, list_radius(), order_);
+  order_.erase(std::remove_if(order_.begin(), order_.end(),
+                              [&](std::int32_t i) { return outside_domain(static_cast<std::size_t>(i)); }),
+               order_.end());
   auto permute = [&](auto& v) {
     auto copy = v;
+    v.resize(order_.size());
     for (std::size_t k = 0; k < order_.size(); ++k) v[k] = copy[static_cast<std::size_t>(order_[k])];
   };
   Particles& p = particles_;

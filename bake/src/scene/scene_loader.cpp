@@ -219,9 +219,11 @@ Scene read_scene(const toml::table& root, const std::string& file) {
                                                                                       : mps::DivergenceModel::plain;
   m.tolerance = sol.number("tolerance", m.tolerance, 1e-15, 0.1);
   m.max_iterations = sol.integer("max_iterations", m.max_iterations, 1, 1000000);
-  m.preconditioner = sol.text("preconditioner", "incomplete_cholesky", {"incomplete_cholesky", "jacobi"}) == "jacobi"
-                         ? mps::Preconditioner::jacobi
-                         : mps::Preconditioner::incomplete_cholesky;
+  const std::string preconditioner = sol.text("preconditioner", "modified_incomplete_cholesky",
+                                              {"incomplete_cholesky", "modified_incomplete_cholesky", "jacobi"});
+  m.preconditioner = preconditioner == "jacobi"                         ? mps::Preconditioner::jacobi
+                     : preconditioner == "modified_incomplete_cholesky" ? mps::Preconditioner::modified_incomplete_cholesky
+                                                                        : mps::Preconditioner::incomplete_cholesky;
   m.re_density = sol.number("re_density", m.re_density, 1.5, 4.0);
   m.re_laplacian = sol.number("re_laplacian", m.re_laplacian, 1.5, 4.0);
   m.surface_beta = sol.number("surface_beta", m.surface_beta, 0.5, 0.999);
@@ -230,6 +232,7 @@ Scene read_scene(const toml::table& root, const std::string& file) {
   m.collision_distance = sol.number("collision_distance", m.collision_distance, 0.0, 0.99);
   m.restitution = sol.number("restitution", m.restitution, 0.0, 1.0);
   m.reorder_interval = sol.integer("reorder_interval", m.reorder_interval, 0, 1000000);
+  m.max_escaped_fraction = sol.number("max_escaped_fraction", m.max_escaped_fraction, 0.0, 1.0);
   sol.check_unknown();
 
   const toml::table* tank_table = subtable(top, "tank");

@@ -64,6 +64,7 @@ struct BakeTimings {
 
 struct BakeReport {
   size_t particles = 0, fluid_particles = 0;
+  size_t escaped = 0;  // fluid particles that left the tank and were removed (mps::Solver)
   int64_t steps = 0;
   double simulated_time = 0;
   size_t frames_recorded = 0;

@@ -26,6 +26,7 @@ struct StepStats {
   double poisson_error = 0.0;  // relative residual reached
   int collisions = 0;
   int surface_particles = 0;
+  int escaped = 0;  // fluid particles that left the domain in this step (removed)
 };
 
 class Solver {
@@ -37,9 +38,10 @@ class Solver {
   Solver(const Solver&) = delete;
   Solver& operator=(const Solver&) = delete;
 
-  // Advances one time step. On failure (NaN/Inf, Poisson not converged, a particle
-  // out of the domain) returns a status naming the step, the time and the particle;
-  // the state is then unusable.
+  // Advances one time step. On failure (NaN/Inf, Poisson not converged, a wall particle
+  // out of the domain, more fluid out of it than max_escaped_fraction) returns a status
+  // naming the step, the time and the particle; the state is then unusable. A fluid
+  // particle out of the domain is removed (see SolverSettings::domain_min_x).
   Status step();
 
   const Particles& particles() const { return particles_; }
@@ -52,7 +54,8 @@ class Solver {
   double max_courant() const { return max_courant_; }
   const SolverSettings& settings() const { return settings_; }
   const LatticeConstants& lattice() const { return lattice_; }
-  std::size_t fluid_count() const { return fluid_count_; }
+  std::size_t fluid_count() const { return fluid_count_; }  // fluid particles still simulated
+  std::size_t escaped_count() const { return escaped_; }    // fluid removed so far
 
  private:
   Solver(const SolverSettings& settings, Particles particles, std::vector<PistonMotion> motions);
@@ -71,7 +74,8 @@ class Solver {
   void corrective_matrix(std::size_t i);
   Status solve_pressure(double dt);
   void correct_velocity(double dt);
-  Status check_state() const;
+  Status check_state();
+  bool outside_domain(std::size_t i) const;
   void reorder();
   std::string where(std::size_t i) const;
 
@@ -102,6 +106,7 @@ class Solver {
   std::vector<std::uint8_t> by_density_;  // free surface by n* or the neighbour count
   std::vector<std::int32_t> order_;
   std::size_t fluid_count_ = 0;
+  std::size_t escaped_ = 0;
   double time_ = 0.0;
   std::int64_t step_count_ = 0;
   double max_courant_ = 0.0;

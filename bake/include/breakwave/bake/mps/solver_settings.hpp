@@ -31,7 +31,7 @@ enum class DivergenceModel : std::uint8_t {
               // default (issue 3).
 };
 
-enum class Preconditioner : std::uint8_t { incomplete_cholesky, jacobi };
+enum class Preconditioner : std::uint8_t { incomplete_cholesky, jacobi, modified_incomplete_cholesky };
 
 struct SolverSettings {
   double l0 = 0.01;            // initial particle spacing [m]
@@ -66,13 +66,19 @@ struct SolverSettings {
   double relaxation = 0.05;
   double tolerance = 1.0e-6;   // relative residual of the Poisson solve
   int max_iterations = 2000;
-  Preconditioner preconditioner = Preconditioner::incomplete_cholesky;
+  Preconditioner preconditioner = Preconditioner::modified_incomplete_cholesky;
   double collision_distance = 0.5;  // [l0] pairs closer than this are pushed apart
   double restitution = 0.2;         // coefficient of restitution of the collision model
   int reorder_interval = 100;       // steps between memory reorderings by cell
 
-  // Particles outside this box are a failure (stop with an error).
+  // A fluid particle outside this box has left the tank (spray thrown over a wall or the
+  // paddle: it cannot come back) and is removed from the simulation; a wall particle outside
+  // it is a failure. So is the loss of more than max_escaped_fraction of the fluid, which
+  // only a simulation that blows up throws out. Why removal and not a failure: a bake must
+  // not depend on one droplet. Of four beach bakes with dt_max or the tolerance changed by
+  // 1-50 %, two (IC(0) and MIC alike) threw one particle over a wall and stopped.
   double domain_min_x = -1e9, domain_min_y = -1e9, domain_max_x = 1e9, domain_max_y = 1e9;
+  double max_escaped_fraction = 0.01;
 };
 
 }  // namespace breakwave::bake::mps
