@@ -5,24 +5,23 @@
 // storage is reused between steps; only the number of non-zeros can grow.
 #include "breakwave/bake/mps/pressure_solver.hpp"
 
-#include <Eigen/SparseCore>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <cstring>
 
 namespace breakwave::bake::mps {
 
-using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
-
 struct PressureSolver::Impl {
-  RowMatrix a;                  // N x N, unknowns leading; columns ascending in each row
+  // A, row by row: row i (unknown i) holds columns col[slot[i] .. row_end[i]) ascending,
+  // values in val, its diagonal at diag_at[i]. Each row stays in the slot it was assembled in.
+  std::vector<int> col;
+  std::vector<double> val;
   Eigen::VectorXd b, x, r, z, d, q;
   std::vector<int> row_of;      // particle -> row of a, or -1 (p = 0)
   std::vector<int> particle_of; // row -> particle
-  std::vector<int> row_nnz;
-  std::vector<int> slot;        // where each row is first written in a's arrays
-  std::vector<int> diag_at;     // position of the diagonal in each row of a
+  std::vector<int> slot, row_end;
+  std::vector<int> diag_at;
   // Preconditioner. IC(0): f holds L below the diagonal of each row and L^T (L_ji of the
   // mirrored entry) above it, inv_diag 1 / L_ii; Jacobi: inv_diag 1 / A_ii. L is stored in
   // float: half the bytes per sweep, and a preconditioner only has to be fixed and SPD
@@ -40,6 +39,7 @@ struct PressureSolver::Impl {
   bool factor_ic0();  // false if the pattern of A is not symmetric
   bool factor_mic();  // false if the pattern of A is not symmetric
   void apply(const double* in, double* out) const;
+  double multiply(const double* in, double* out) const;
   void upper_sweep(const double* in, double* out) const;
   double eisenstat_multiply(const double* in, double* out);
   PoissonResult pcg(const SolverSettings& settings);
@@ -78,10 +78,11 @@ inline double row_dot(const V* v, const int* col, const double* x, int lo, int h
 // for which IC(0) exists.
 bool PressureSolver::Impl::factor_ic0() {
   const int n = rows;
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* value = a.valuePtr();
-  f.resize(static_cast<std::size_t>(outer[n]));
+  const int* rb = slot.data();
+  const int* re = row_end.data();
+  const int* inner = col.data();
+  const double* value = val.data();
+  f.resize(col.size());
   inv_diag.resize(static_cast<std::size_t>(n));
   dense.assign(static_cast<std::size_t>(n), 0.0);
   cursor.resize(static_cast<std::size_t>(n));
@@ -89,16 +90,16 @@ bool PressureSolver::Impl::factor_ic0() {
   float* fv = f.data();
   double* row = dense.data();
   for (int i = 0; i < n; ++i) {
-    const int lo = outer[i], di = diag_at[static_cast<std::size_t>(i)];
+    const int lo = rb[i], di = diag_at[static_cast<std::size_t>(i)];
     double dsum = value[di];
     for (int k = lo; k < di; ++k) {
       const int j = inner[k];
-      const double s = value[k] - row_dot(fv, inner, row, outer[j], diag_at[static_cast<std::size_t>(j)]);
+      const double s = value[k] - row_dot(fv, inner, row, rb[j], diag_at[static_cast<std::size_t>(j)]);
       const auto l = static_cast<float>(s * inv_diag[static_cast<std::size_t>(j)]);
       fv[k] = l;
       row[j] = l;
       const int mirror = cursor[static_cast<std::size_t>(j)]++;  // entry (j, i): A is symmetric
-      if (mirror >= outer[j + 1] || inner[mirror] != i) return false;
+      if (mirror >= re[j] || inner[mirror] != i) return false;
       fv[mirror] = l;
       dsum -= double(l) * double(l);
     }
@@ -121,21 +122,22 @@ bool PressureSolver::Impl::factor_ic0() {
 bool PressureSolver::Impl::factor_mic() {
   constexpr double tau = 0.97, floor = 0.25;
   const int n = rows;
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* value = a.valuePtr();
+  const int* rb = slot.data();
+  const int* re = row_end.data();
+  const int* inner = col.data();
+  const double* value = val.data();
   const auto un = static_cast<std::size_t>(n);
   upper_sum.resize(un);
   scale.resize(un);
   e_hat.resize(un);
-  lhat.resize(static_cast<std::size_t>(outer[n]));
+  lhat.resize(col.size());
   cursor.resize(un);
   for (int i = 0; i < n; ++i) cursor[static_cast<std::size_t>(i)] = diag_at[static_cast<std::size_t>(i)] + 1;
   double* sc = scale.data();
   double* us = upper_sum.data();
   double* lv = lhat.data();
   for (int i = 0; i < n; ++i) {
-    const int lo = outer[i], di = diag_at[static_cast<std::size_t>(i)], hi = outer[i + 1];
+    const int lo = rb[i], di = diag_at[static_cast<std::size_t>(i)], hi = re[i];
     double upper = 0.0;
     for (int k = di + 1; k < hi; ++k) upper += value[k];
     us[i] = upper;
@@ -155,7 +157,7 @@ bool PressureSolver::Impl::factor_mic() {
       const double l = si * value[k] * sc[j];
       lv[k] = l;
       const int mirror = cursor[static_cast<std::size_t>(j)]++;  // entry (j, i): A is symmetric
-      if (mirror >= outer[j + 1] || inner[mirror] != i) return false;
+      if (mirror >= re[j] || inner[mirror] != i) return false;
       lv[mirror] = l;
     }
   }
@@ -164,11 +166,11 @@ bool PressureSolver::Impl::factor_mic() {
 
 // out = (I + L^T)^-1 in, the back sweep of the scaled factor (unit diagonal).
 void PressureSolver::Impl::upper_sweep(const double* in, double* out) const {
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
+  const int* re = row_end.data();
+  const int* inner = col.data();
   const int* dpos = diag_at.data();
   const double* lv = lhat.data();
-  for (int i = rows - 1; i >= 0; --i) out[i] = in[i] - row_dot(lv, inner, out, dpos[i] + 1, outer[i + 1]);
+  for (int i = rows - 1; i >= 0; --i) out[i] = in[i] - row_dot(lv, inner, out, dpos[i] + 1, re[i]);
 }
 
 // out = A^ in with A^ = K^-1 S K^-T, K = I + L^ and S = D^-1/2 A D^-1/2 = K + K^T - E^
@@ -177,8 +179,8 @@ void PressureSolver::Impl::upper_sweep(const double* in, double* out) const {
 // sweep over half a row each, where the plain preconditioned step also multiplies by A.
 // Returns in . out.
 double PressureSolver::Impl::eisenstat_multiply(const double* in, double* out) {
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
+  const int* rb = slot.data();
+  const int* inner = col.data();
   const int* dpos = diag_at.data();
   const double* lv = lhat.data();
   const double* eh = e_hat.data();
@@ -187,7 +189,7 @@ double PressureSolver::Impl::eisenstat_multiply(const double* in, double* out) {
   upper_sweep(in, tp);
   double dot = 0.0;
   for (int i = 0; i < rows; ++i) {
-    fw[i] = in[i] - eh[i] * tp[i] - row_dot(lv, inner, fw, outer[i], dpos[i]);
+    fw[i] = in[i] - eh[i] * tp[i] - row_dot(lv, inner, fw, rb[i], dpos[i]);
     out[i] = tp[i] + fw[i];
     dot += in[i] * out[i];
   }
@@ -203,31 +205,29 @@ void PressureSolver::Impl::apply(const double* in, double* out) const {
     for (int i = 0; i < n; ++i) out[i] = in[i] * id[i];
     return;
   }
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
+  const int* rb = slot.data();
+  const int* re = row_end.data();
+  const int* inner = col.data();
   const int* dpos = diag_at.data();
   const float* fv = f.data();
-  for (int i = 0; i < n; ++i) out[i] = (in[i] - row_dot(fv, inner, out, outer[i], dpos[i])) * id[i];
-  for (int i = n - 1; i >= 0; --i) out[i] = (out[i] - row_dot(fv, inner, out, dpos[i] + 1, outer[i + 1])) * id[i];
+  for (int i = 0; i < n; ++i) out[i] = (in[i] - row_dot(fv, inner, out, rb[i], dpos[i])) * id[i];
+  for (int i = n - 1; i >= 0; --i) out[i] = (out[i] - row_dot(fv, inner, out, dpos[i] + 1, re[i])) * id[i];
 }
 
-namespace {
-
-// q = A d over the n leading rows, returns d . q.
-double multiply(const RowMatrix& a, int n, const double* d, double* q) {
-  const int* outer = a.outerIndexPtr();
-  const int* inner = a.innerIndexPtr();
-  const double* v = a.valuePtr();
+// out = A in over the unknowns, returns in . out.
+double PressureSolver::Impl::multiply(const double* in, double* out) const {
+  const int* rb = slot.data();
+  const int* re = row_end.data();
+  const int* inner = col.data();
+  const double* v = val.data();
   double dq = 0.0;
-  for (int i = 0; i < n; ++i) {
-    const double s = row_dot(v, inner, d, outer[i], outer[i + 1]);
-    q[i] = s;
-    dq += d[i] * s;
+  for (int i = 0; i < rows; ++i) {
+    const double s = row_dot(v, inner, in, rb[i], re[i]);
+    out[i] = s;
+    dq += in[i] * s;
   }
   return dq;
 }
-
-}  // namespace
 
 // Preconditioned conjugate gradient, warm-started from x; stops when |r| <= tol |b|.
 PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
@@ -247,7 +247,7 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
     }
   } else {
     inv_diag.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) inv_diag[static_cast<std::size_t>(i)] = 1.0 / a.valuePtr()[diag_at[static_cast<std::size_t>(i)]];
+    for (int i = 0; i < n; ++i) inv_diag[static_cast<std::size_t>(i)] = 1.0 / val[static_cast<std::size_t>(diag_at[static_cast<std::size_t>(i)])];
   }
   if (r.size() != x.size()) {
     r.resize(x.size());
@@ -260,7 +260,7 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
   double* zp = z.data();
   double* dp = d.data();
   double* qp = q.data();
-  multiply(a, n, xp, rp);
+  multiply(xp, rp);
   double rr = 0.0;
   for (int i = 0; i < n; ++i) {
     rp[i] = b[i] - rp[i];
@@ -276,7 +276,7 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
   }
   int it = 0;
   while (r_norm > target && it < settings.max_iterations) {
-    const double alpha = rz / multiply(a, n, dp, qp);
+    const double alpha = rz / multiply(dp, qp);
     rr = 0.0;
     for (int i = 0; i < n; ++i) {
       xp[i] += alpha * dp[i];
@@ -326,13 +326,13 @@ PoissonResult PressureSolver::Impl::pcg_eisenstat(const SolverSettings& settings
   double* dp = d.data();
   double* qp = q.data();
   const auto true_residual = [&] {
-    multiply(a, n, xp, qp);
+    multiply(xp, qp);
     double rr = 0.0;
     for (int i = 0; i < n; ++i) rr += (b[i] - qp[i]) * (b[i] - qp[i]);
     return std::sqrt(rr);
   };
   const double target = settings.tolerance * b_norm;
-  multiply(a, n, xp, rp);
+  multiply(xp, rp);
   for (int i = 0; i < n; ++i) rp[i] = b[i] - rp[i];
   double r_norm = r.head(n).norm();
   int it = 0;
@@ -341,20 +341,21 @@ PoissonResult PressureSolver::Impl::pcg_eisenstat(const SolverSettings& settings
       res.error = HUGE_VAL;  // reported as not converged
       return res;
     }
-    const int* outer = a.outerIndexPtr();
-    const int* inner = a.innerIndexPtr();
+    const int* rb = slot.data();
+    const int* re = row_end.data();
+    const int* inner = col.data();
     const int* dpos = diag_at.data();
     const double* lv = lhat.data();
     const double* sc = scale.data();
     // r^ = K^-1 D^-1/2 r (forward sweep) and y^ = K^T D^1/2 x.
     double rr = 0.0;
     for (int i = 0; i < n; ++i) {
-      rp[i] = sc[i] * rp[i] - row_dot(lv, inner, rp, outer[i], dpos[i]);
+      rp[i] = sc[i] * rp[i] - row_dot(lv, inner, rp, rb[i], dpos[i]);
       rr += rp[i] * rp[i];
       qp[i] = xp[i] / sc[i];
     }
     for (int i = 0; i < n; ++i) {
-      yp[i] = qp[i] + row_dot(lv, inner, qp, dpos[i] + 1, outer[i + 1]);
+      yp[i] = qp[i] + row_dot(lv, inner, qp, dpos[i] + 1, re[i]);
       dp[i] = rp[i];
     }
     double goal = std::sqrt(rr) * target / r_norm;
@@ -415,19 +416,18 @@ PoissonResult PressureSolver::solve(const Particles& particles, const NeighbourL
   const int* row_of = m.row_of.data();
   const int* particle_of = m.particle_of.data();
 
-  // A is stored N x N, N the particle count, so that no storage is reallocated when the
-  // number of unknowns changes; the unknowns are its leading rows and columns, the other
-  // rows are empty. Each row is first written into its slot, then moved down into place.
-  if (m.a.rows() != size) m.a.resize(size, size);
-  m.a.resizeNonZeros(std::max(slots, 1));  // keeps the allocation unless it grows
-  int* outer = m.a.outerIndexPtr();
-  int* inner = m.a.innerIndexPtr();
-  double* value = m.a.valuePtr();
+  // Each row is written into its slot and stays there: the slots' gaps (dummy and zero-weight
+  // neighbours) cost no sweep, and moving the rows together cost 2-3 % of a beach step.
+  // resize() keeps the allocation unless the slots grow.
+  m.col.resize(static_cast<std::size_t>(std::max(slots, 1)));
+  m.val.resize(static_cast<std::size_t>(std::max(slots, 1)));
+  int* inner = m.col.data();
+  double* value = m.val.data();
   if (m.b.size() != size) {
     m.b.resize(size);
     m.x.resize(size);
   }
-  m.row_nnz.resize(n);
+  m.row_end.resize(n);
   m.diag_at.resize(n);
 
   // Row i: sum_j c w_ij (p_i - p_j) = b_i. Dirichlet neighbours (free surface, p = 0) add
@@ -472,23 +472,11 @@ PoissonResult PressureSolver::solve(const Particles& particles, const NeighbourL
     }
     int at = k0;
     while (inner[at] != row) ++at;
-    m.diag_at[static_cast<std::size_t>(row)] = at - k0;
-    m.row_nnz[static_cast<std::size_t>(row)] = k - k0;
+    m.diag_at[static_cast<std::size_t>(row)] = at;
+    m.row_end[static_cast<std::size_t>(row)] = k;
     m.b[row] = source[i];
     m.x[row] = p[i];
   }
-  outer[0] = 0;
-  for (int row = 0; row < rows; ++row) {
-    const auto r = static_cast<std::size_t>(row);
-    const int from = m.slot[r];
-    const int len = m.row_nnz[r];
-    std::memmove(inner + outer[row], inner + from, sizeof(int) * static_cast<std::size_t>(len));
-    std::memmove(value + outer[row], value + from, sizeof(double) * static_cast<std::size_t>(len));
-    m.diag_at[r] += outer[row];
-    outer[row + 1] = outer[row] + len;
-  }
-  for (std::size_t row = static_cast<std::size_t>(rows); row < n; ++row) outer[row + 1] = outer[rows];
-  m.a.resizeNonZeros(outer[rows]);
 
   const PoissonResult r = settings.preconditioner == Preconditioner::modified_incomplete_cholesky
                               ? m.pcg_eisenstat(settings)
