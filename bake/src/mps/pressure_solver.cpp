@@ -42,8 +42,9 @@ struct PressureSolver::Impl {
   double multiply(const double* in, double* out) const;
   void upper_sweep(const double* in, double* out) const;
   double eisenstat_multiply(const double* in, double* out);
-  PoissonResult pcg(const SolverSettings& settings);
-  PoissonResult pcg_eisenstat(const SolverSettings& settings);
+  PoissonResult run(const SolverSettings& settings);
+  PoissonResult pcg(const SolverSettings& settings, double b_norm);
+  PoissonResult pcg_eisenstat(const SolverSettings& settings, double b_norm);
 };
 
 PressureSolver::PressureSolver() : impl_(new Impl) {}
@@ -229,17 +230,27 @@ double PressureSolver::Impl::multiply(const double* in, double* out) const {
   return dq;
 }
 
-// Preconditioned conjugate gradient, warm-started from x; stops when |r| <= tol |b|.
-PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
-  ic = settings.preconditioner == Preconditioner::incomplete_cholesky;
-  const int n = rows;
-  PoissonResult res;
-  const double b_norm = b.head(n).norm();
+// p = 0 for b = 0, else the solve of the chosen preconditioner (vectors sized once).
+PoissonResult PressureSolver::Impl::run(const SolverSettings& settings) {
+  const double b_norm = b.head(rows).norm();
   if (b_norm == 0.0) {
-    x.head(n).setZero();
+    x.head(rows).setZero();
+    PoissonResult res;
     res.converged = true;
     return res;
   }
+  if (r.size() != x.size()) {
+    for (Eigen::VectorXd* v : {&r, &z, &d, &q, &t, &u}) v->resize(x.size());
+  }
+  return settings.preconditioner == Preconditioner::modified_incomplete_cholesky ? pcg_eisenstat(settings, b_norm)
+                                                                                 : pcg(settings, b_norm);
+}
+
+// Preconditioned conjugate gradient, warm-started from x; stops when |r| <= tol |b|.
+PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings, double b_norm) {
+  ic = settings.preconditioner == Preconditioner::incomplete_cholesky;
+  const int n = rows;
+  PoissonResult res;
   if (ic) {
     if (!factor_ic0()) {
       res.error = HUGE_VAL;  // reported as not converged
@@ -248,12 +259,6 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
   } else {
     inv_diag.resize(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) inv_diag[static_cast<std::size_t>(i)] = 1.0 / val[static_cast<std::size_t>(diag_at[static_cast<std::size_t>(i)])];
-  }
-  if (r.size() != x.size()) {
-    r.resize(x.size());
-    z.resize(x.size());
-    d.resize(x.size());
-    q.resize(x.size());
   }
   double* xp = x.data();
   double* rp = r.data();
@@ -303,23 +308,9 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings) {
 // warm-started from x. CG's residual r^ = K^-1 D^-1/2 r is not the true one; it stops at
 // |r^| <= |r^_0| tol |b| / |r_0|, then the true |b - A p| is checked and, if still above
 // tol |b|, CG goes on towards a target scaled by the miss.
-PoissonResult PressureSolver::Impl::pcg_eisenstat(const SolverSettings& settings) {
+PoissonResult PressureSolver::Impl::pcg_eisenstat(const SolverSettings& settings, double b_norm) {
   const int n = rows;
   PoissonResult res;
-  const double b_norm = b.head(n).norm();
-  if (b_norm == 0.0) {
-    x.head(n).setZero();
-    res.converged = true;
-    return res;
-  }
-  if (r.size() != x.size()) {
-    r.resize(x.size());
-    z.resize(x.size());
-    d.resize(x.size());
-    q.resize(x.size());
-    t.resize(x.size());
-    u.resize(x.size());
-  }
   double* xp = x.data();
   double* rp = r.data();  // the true residual, then r^
   double* yp = z.data();  // y^
@@ -478,9 +469,7 @@ PoissonResult PressureSolver::solve(const Particles& particles, const NeighbourL
     m.x[row] = p[i];
   }
 
-  const PoissonResult r = settings.preconditioner == Preconditioner::modified_incomplete_cholesky
-                              ? m.pcg_eisenstat(settings)
-                              : m.pcg(settings);
+  const PoissonResult r = m.run(settings);
   for (std::size_t i = 0; i < n; ++i) p[i] = row_of[i] >= 0 ? m.x[row_of[i]] : 0.0;
   return r;
 }
