@@ -14,6 +14,9 @@
 namespace breakwave::bake::mps {
 namespace {
 constexpr long kMaxCells = 1L << 24;  // guards memory when a particle has run far away
+// Particles per chunk of the threaded build: some 20 chunks in the beach, so that a thread
+// whose core is busy elsewhere leaves its share to the others.
+constexpr std::size_t kChunk = 128;
 }
 
 void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>& y, double radius) {
@@ -122,53 +125,64 @@ void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double
 
 void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<double>& y, double radius,
                                const std::uint8_t* listed, NeighbourList& out) {
-  bin(x, y, radius);
-  const std::size_t n = x.size();
-  const double r2 = radius * radius;
-  out.order.assign(sorted_.begin(), sorted_.end());
-  out.offset.resize(n + 1);
-  out.offset[0] = 0;
-  int threads = 1;
 #ifdef _OPENMP
-  threads = omp_get_max_threads();
-#endif
-  if (threads <= 1 || n < 1024) {
-    const std::size_t pairs = collect(x, y, r2, 0, n, out.index, out.dx, out.dy, out.offset.data(), listed);
-    out.index.resize(pairs);
-    out.dx.resize(pairs);
-    out.dy.resize(pairs);
+  if (omp_get_level() == 0) {  // called outside a parallel region: open one
+#pragma omp parallel
+    build_rows(x, y, radius, listed, out);
     return;
   }
-#ifdef _OPENMP
-  // Each thread lists a contiguous range of particles into its own buffer; the buffers
-  // are then joined in range order, so the list is the serial one for any thread count.
-  chunks_.resize(static_cast<std::size_t>(threads));
-  chunk_base_.resize(static_cast<std::size_t>(threads) + 1);
-#pragma omp parallel num_threads(threads)
-  {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const auto parts = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
-    Pairs& mine = chunks_[t];
-    const std::size_t count = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data(), listed);
-    chunk_base_[t + 1] = count;
-#pragma omp barrier
+  const bool split = omp_get_num_threads() > 1 && x.size() >= 1024;
+#else
+  const bool split = false;
+#endif
+  const std::size_t n = x.size();
+  const double r2 = radius * radius;
+  const std::size_t parts = (n + kChunk - 1) / kChunk;
 #pragma omp single
-    {
-      chunk_base_[0] = 0;
-      for (std::size_t c = 0; c < parts; ++c) chunk_base_[c + 1] += chunk_base_[c];
-      out.index.resize(chunk_base_[parts]);
-      out.dx.resize(chunk_base_[parts]);
-      out.dy.resize(chunk_base_[parts]);
+  {
+    bin(x, y, radius);
+    out.order.assign(sorted_.begin(), sorted_.end());
+    out.offset.resize(n + 1);
+    out.offset[0] = 0;
+    if (!split) {
+      const std::size_t pairs = collect(x, y, r2, 0, n, out.index, out.dx, out.dy, out.offset.data(), listed);
+      out.index.resize(pairs);
+      out.dx.resize(pairs);
+      out.dy.resize(pairs);
+    } else {
+      if (chunks_.size() < parts) chunks_.resize(parts);
+      chunk_base_.resize(parts + 1);
     }
-    const std::size_t base = chunk_base_[t];
+  }
+  if (!split) return;
+  // Fixed chunks of particles, each listed into its own buffer by whichever thread is free
+  // (a thread that waits for its core does not hold the others up), then joined in chunk
+  // order: the list is the serial one for any thread count.
+#pragma omp for schedule(dynamic, 1)
+  for (std::size_t c = 0; c < parts; ++c) {
+    const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
+    Pairs& mine = chunks_[c];
+    chunk_base_[c + 1] = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data(), listed);
+  }
+#pragma omp single
+  {
+    chunk_base_[0] = 0;
+    for (std::size_t c = 0; c < parts; ++c) chunk_base_[c + 1] += chunk_base_[c];
+    out.index.resize(chunk_base_[parts]);
+    out.dx.resize(chunk_base_[parts]);
+    out.dy.resize(chunk_base_[parts]);
+  }
+#pragma omp for schedule(dynamic, 1)
+  for (std::size_t c = 0; c < parts; ++c) {
+    const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
+    const std::size_t base = chunk_base_[c];
     for (std::size_t i = begin; i < end; ++i) out.offset[i + 1] += static_cast<std::int32_t>(base);
-    const auto len = static_cast<std::ptrdiff_t>(count), at = static_cast<std::ptrdiff_t>(base);
+    const Pairs& mine = chunks_[c];
+    const auto len = static_cast<std::ptrdiff_t>(chunk_base_[c + 1] - base), at = static_cast<std::ptrdiff_t>(base);
     std::copy(mine.index.begin(), mine.index.begin() + len, out.index.begin() + at);
     std::copy(mine.dx.begin(), mine.dx.begin() + len, out.dx.begin() + at);
     std::copy(mine.dy.begin(), mine.dy.begin() + len, out.dy.begin() + at);
   }
-#endif
 }
 
 void NeighbourGrid::cell_order(const std::vector<double>& x, const std::vector<double>& y, double radius,

@@ -147,11 +147,17 @@ double Solver::list_radius() const { return std::max(settings_.re_density, setti
 
 // The list at the present positions, which are kept so that list_is_stale() can bound how
 // far the particles have moved since. Dummy particles get no row (listed_, set in
-// reorder()); they are still the neighbours of others.
+// reorder()); they are still the neighbours of others. Inside a parallel region every
+// thread calls it (see NeighbourGrid::build()). The positions are kept after the build's
+// last barrier, which every thread passes only once it has done its list_is_stale(); the
+// step moves no particle before the next barrier, which the copying thread reaches last.
 void Solver::build_list() {
   grid_.build(particles_.x, particles_.y, list_radius(), listed_, neighbours_);
-  list_x_ = particles_.x;  // same length every time: no allocation after the first
-  list_y_ = particles_.y;
+#pragma omp single nowait
+  {
+    list_x_ = particles_.x;  // same length every time: no allocation after the first
+    list_y_ = particles_.y;
+  }
 }
 
 // Whether the list may miss a pair closer than range now. Such a pair was inside the list's

@@ -15,26 +15,39 @@ namespace {
 constexpr double kDim = 2.0;  // d in the gradient/Laplacian models
 using Index = std::int64_t;
 inline std::size_t u(Index i) { return static_cast<std::size_t>(i); }
+// Particles per chunk of a shared loop. Chunks go to whichever thread is free, so a thread
+// whose core is busy elsewhere (a shared machine) or slower does not hold up the phase, and
+// the dummy and wall rows, which do little, do not weigh on one thread.
+constexpr int kRows = 64;
 }  // namespace
 
 Status Solver::step() {
   const double dt = choose_dt();
   if (settings_.reorder_interval > 0 && step_count_ > 0 && step_count_ % settings_.reorder_interval == 0) reorder();
+  last_ = StepStats{};
+  last_.dt = dt;
+  int collisions = 0, surface_count = 0;
+  // Everything up to the Poisson solve runs in one team of threads: each phase is a shared
+  // loop whose end is the barrier before the next, not a fork and a join of its own.
   // The list from the last step's post-collision positions serves the start of this step
   // (n^k and viscosity) and the collision; then one list at the post-collision positions
   // serves number density, Poisson equation and gradient. Each use checks that the
-  // particles have not moved far enough since the build to bring a new pair into its range.
-  if (list_is_stale(settings_.re_density * settings_.l0)) build_list();
-  start_of_step_pairs();
-  explicit_forces(dt);
-  move_walls(time_ + dt);
-  if (list_is_stale(settings_.collision_distance * settings_.l0)) build_list();
-  last_ = StepStats{};
-  last_.dt = dt;
-  last_.collisions = collide(dt);
-  build_list();
-  number_density();
-  if (Status s = solve_pressure(dt); !s.ok()) return s;
+  // particles have not moved far enough since the build to bring a new pair into its range
+  // (every thread checks the same positions, so all of them take part in a rebuild).
+#pragma omp parallel
+  {
+    if (list_is_stale(settings_.re_density * settings_.l0)) build_list();
+    start_of_step_pairs();
+    explicit_forces(dt, time_ + dt);
+    if (list_is_stale(settings_.collision_distance * settings_.l0)) build_list();
+    collide(dt, collisions);
+    build_list();
+    number_density();
+    pressure_source(dt, surface_count);
+  }
+  last_.collisions = collisions;
+  last_.surface_particles = surface_count;
+  if (Status s = solve_pressure(); !s.ok()) return s;
   correct_velocity(dt);
   double vmax2 = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i)
@@ -48,17 +61,6 @@ Status Solver::step() {
   return Status::Ok();
 }
 
-void Solver::move_walls(double t_next) {
-  Particles& p = particles_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.motion[i] == kStaticWall) continue;
-    const PistonMotion& m = motions_[static_cast<std::size_t>(p.motion[i])];
-    p.x[i] = p.x0[i] + m.displacement(t_next);
-    p.vx[i] = m.velocity(t_next);
-    p.vy[i] = 0.0;
-  }
-}
-
 // One pass over the pairs at the start-of-step positions: the number density n^k for the
 // density term of the mixed source (rows with a pressure equation), and the viscosity term (Laplacian model, eq. (3)) of
 // the fluid, kept in ax_, ay_. One sqrt and one division per pair (with SSE2 two pairs at a
@@ -70,7 +72,7 @@ void Solver::start_of_step_pairs() {
   const double rn = settings_.re_density * settings_.l0, rl = settings_.re_laplacian * settings_.l0;
   const double c = settings_.nu * 2.0 * kDim / (lattice_.lambda * lattice_.n0_laplacian);
   const bool mixed = settings_.source == SourceTerm::mixed;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(dynamic, kRows)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     const bool viscous = c > 0.0 && p.type[i] == ParticleType::fluid;
@@ -116,28 +118,37 @@ void Solver::start_of_step_pairs() {
 }
 
 // Gravity and the viscosity from start_of_step_pairs() give the temporary velocity u*;
-// the fluid then moves to x* = x + dt u*.
-void Solver::explicit_forces(double dt) {
+// the fluid then moves to x* = x + dt u*, and the moving walls to their place at t_next.
+void Solver::explicit_forces(double dt, double t_next) {
   Particles& p = particles_;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.type[i] != ParticleType::fluid) continue;
-    p.vx[i] += dt * (ax_[i] + settings_.gx);
-    p.vy[i] += dt * (ay_[i] + settings_.gy);
-    p.x[i] += dt * p.vx[i];
-    p.y[i] += dt * p.vy[i];
+  const Index n = static_cast<Index>(p.size());
+#pragma omp for schedule(dynamic, kRows)
+  for (Index ii = 0; ii < n; ++ii) {
+    const std::size_t i = u(ii);
+    if (p.type[i] == ParticleType::fluid) {
+      p.vx[i] += dt * (ax_[i] + settings_.gx);
+      p.vy[i] += dt * (ay_[i] + settings_.gy);
+      p.x[i] += dt * p.vx[i];
+      p.y[i] += dt * p.vy[i];
+    }
+    if (p.motion[i] == kStaticWall) continue;
+    const PistonMotion& m = motions_[static_cast<std::size_t>(p.motion[i])];
+    p.x[i] = p.x0[i] + m.displacement(t_next);
+    p.vx[i] = m.velocity(t_next);
+    p.vy[i] = 0.0;
   }
 }
 
 // Collision model: fluid pairs closer than collision_distance l0 that approach each other
 // exchange the approaching part of their relative velocity, (1 + e)/2 of it for two fluid
 // particles of equal mass and (1 + e) of it against a wall (infinite mass).
-int Solver::collide(double dt) {
+void Solver::collide(double dt, int& collisions) {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
   const double rc = settings_.collision_distance * settings_.l0;
   const double e = settings_.restitution;
   int hits = 0;
-#pragma omp parallel for schedule(static) reduction(+ : hits)
+#pragma omp for schedule(dynamic, kRows)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     dvx_[i] = dvy_[i] = 0.0;
@@ -157,14 +168,17 @@ int Solver::collide(double dt) {
       ++hits;
     }
   }
-  for (std::size_t i = 0; i < p.size(); ++i) {
+#pragma omp atomic
+  collisions += hits;  // an integer sum: the same in any order
+#pragma omp for schedule(dynamic, kRows)
+  for (Index ii = 0; ii < n; ++ii) {
+    const std::size_t i = u(ii);
     if (dvx_[i] == 0.0 && dvy_[i] == 0.0) continue;
     p.vx[i] += dvx_[i];
     p.vy[i] += dvy_[i];
     p.x[i] += dt * dvx_[i];
     p.y[i] += dt * dvy_[i];
   }
-  return hits;
 }
 
 // One pass over the pairs at the post-collision positions (the list's, so its dx, dy):
@@ -179,10 +193,13 @@ void Solver::number_density() {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
   const std::size_t pairs = neighbours_.index.size();
-  pair_wl_.resize(pairs);
-  inner_j_.resize(pairs);
-  inner_gx_.resize(pairs);
-  inner_gy_.resize(pairs);
+#pragma omp single
+  {
+    pair_wl_.resize(pairs);
+    inner_j_.resize(pairs);
+    inner_gx_.resize(pairs);
+    inner_gy_.resize(pairs);
+  }
   const double rn = settings_.re_density * settings_.l0, rl = settings_.re_laplacian * settings_.l0;
   const double* dx = neighbours_.dx.data();
   const double* dy = neighbours_.dy.data();
@@ -193,7 +210,7 @@ void Solver::number_density() {
   double* gy_out = inner_gy_.data();
   const double limit = settings_.surface_beta * lattice_.n0_density;
   const double min_count = settings_.surface_neighbours * lattice_.neighbours_density;
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(dynamic, kRows)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     const auto begin = u(neighbours_.offset[i]), end = u(neighbours_.offset[i + 1]);
@@ -315,8 +332,8 @@ void Solver::corrective_matrix(std::size_t i) {
 // (with n* the two count that compression twice: 3.5 % pressure RMS in the first step of
 // the hydrostatic tank at gamma = 0.05, against 0.64 % with n^k).
 // The same loop marks the free surface first: i's source needs only i's own flag, so the
-// two phases share one pass (and one fork and join of the threads).
-Status Solver::solve_pressure(double dt) {
+// two phases share one pass.
+void Solver::pressure_source(double dt, int& surface_particles) {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
   const double n0 = lattice_.n0_density;
@@ -346,7 +363,7 @@ Status Solver::solve_pressure(double dt) {
   auto star_vx = [&](std::size_t j) { return p.vx[j] + (p.type[j] == ParticleType::wall ? wall_gx : 0.0); };
   auto star_vy = [&](std::size_t j) { return p.vy[j] + (p.type[j] == ParticleType::wall ? wall_gy : 0.0); };
   int surface_count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : surface_count)
+#pragma omp for schedule(dynamic, kRows) nowait
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     b[i] = 0.0;
@@ -400,9 +417,15 @@ Status Solver::solve_pressure(double dt) {
     }
     b[i] = src;
   }
-  last_.surface_particles = surface_count;
+#pragma omp atomic
+  surface_particles += surface_count;  // an integer sum: the same in any order
+}
+
+// The pressure Poisson equation with the source from pressure_source() (in ax_), then p >= 0.
+Status Solver::solve_pressure() {
+  Particles& p = particles_;
   const double c = 2.0 * kDim / (lattice_.lambda * lattice_.n0_laplacian);
-  const PoissonResult r = pressure_->solve(p, neighbours_, pair_wl_, surface_, b, c, settings_, p.p);
+  const PoissonResult r = pressure_->solve(p, neighbours_, pair_wl_, surface_, ax_, c, settings_, p.p);
   last_.poisson_iterations = r.iterations;
   last_.poisson_error = r.error;
   if (!r.converged) {
@@ -429,10 +452,11 @@ void Solver::correct_velocity(double dt) {
   const Index n = static_cast<Index>(p.size());
   const double n0 = lattice_.n0_density;
   const double scale = -dt / settings_.rho / n0;
-#pragma omp parallel for schedule(static)
+  // The loop reads only pressures and list data, no position or velocity: each particle
+  // moves as soon as its own gradient is known.
+#pragma omp parallel for schedule(dynamic, kRows)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
-    dvx_[i] = dvy_[i] = 0.0;
     if (p.type[i] != ParticleType::fluid) continue;
     // pmin: the minimum over p_i and the non-dummy pairs inside re_density (Koshizuka et
     // al. 1998); p_i stands in for a dummy, so the minimum has no branch.
@@ -453,15 +477,11 @@ void Solver::correct_velocity(double dt) {
       gy += (p.p[j] - pmin) * mask * inner_gy_[k];
     }
     const double mxx = cinv_xx_[i], mxy = cinv_xy_[i], myy = cinv_yy_[i];  // C^-1, d I in a full lattice
-    dvx_[i] = scale * (mxx * gx + mxy * gy);
-    dvy_[i] = scale * (mxy * gx + myy * gy);
-  }
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.type[i] != ParticleType::fluid) continue;
-    p.vx[i] += dvx_[i];
-    p.vy[i] += dvy_[i];
-    p.x[i] += dt * dvx_[i];
-    p.y[i] += dt * dvy_[i];
+    const double dvx = scale * (mxx * gx + mxy * gy), dvy = scale * (mxy * gx + myy * gy);
+    p.vx[i] += dvx;
+    p.vy[i] += dvy;
+    p.x[i] += dt * dvx;
+    p.y[i] += dt * dvy;
   }
 }
 

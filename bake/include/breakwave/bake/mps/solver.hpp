@@ -58,18 +58,21 @@ class Solver {
   Solver(const SolverSettings& settings, Particles particles, std::vector<PistonMotion> motions);
 
   double choose_dt() const;
-  void move_walls(double t_next);
+  // The phases up to the Poisson solve share out their loops (omp for) over the team of
+  // the parallel region they are called in, and every thread of it must call them; called
+  // outside a region, one thread does it all. The counts are added to the given totals.
   void start_of_step_pairs();
-  void explicit_forces(double dt);
+  void explicit_forces(double dt, double t_next);
   double list_radius() const;
   bool list_is_stale(double range) const;
   void build_list();
-  int collide(double dt);
+  void collide(double dt, int& collisions);
   void number_density();
+  void pressure_source(double dt, int& surface_particles);
   std::uint8_t surface_flag(std::size_t i) const;
   void mark_free_surface();
   void corrective_matrix(std::size_t i);
-  Status solve_pressure(double dt);
+  Status solve_pressure();
   void correct_velocity(double dt);
   Status check_state() const;
   void reorder();
