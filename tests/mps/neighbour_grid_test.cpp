@@ -216,4 +216,44 @@ TEST(MpsNeighbourGrid, SameListForAnyThreadCount) {
   omp_set_num_threads(saved);
   EXPECT_GT(one.index.size(), 10 * x.size());  // a dense enough cloud to test anything
 }
+
+// The solver builds inside its own parallel region, every thread of the team calling
+// build(): the list must be the one-thread list, and stay so when the next build in the
+// same region reuses the buffers of a list with other pairs.
+TEST(MpsNeighbourGrid, SameListWhenTheTeamBuildsIt) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(0.0, 0.6), uy(0.0, 0.3);
+  std::vector<double> x(5000), y(5000), x2(5000);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    x[i] = ux(rng);
+    y[i] = uy(rng);
+    x2[i] = 0.5 * x[i];  // denser: more pairs than the first list
+  }
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  NeighbourGrid serial;
+  NeighbourList want, want2;
+  serial.build(x, y, 0.031, want);
+  serial.build(x2, y, 0.031, want2);
+  for (const int threads : {2, 3}) {
+    NeighbourGrid grid;
+    NeighbourList got, got2;
+#pragma omp parallel num_threads(threads)
+    {
+      grid.build(x, y, 0.031, got);
+#pragma omp single
+      got2 = got;  // a copy taken between the builds, by one thread
+      grid.build(x2, y, 0.031, got);
+    }
+    EXPECT_EQ(got2.offset, want.offset) << threads << " threads";
+    EXPECT_EQ(got2.index, want.index) << threads << " threads";
+    EXPECT_EQ(got2.dx, want.dx) << threads << " threads";
+    EXPECT_EQ(got.offset, want2.offset) << threads << " threads";
+    EXPECT_EQ(got.index, want2.index) << threads << " threads";
+    EXPECT_EQ(got.dy, want2.dy) << threads << " threads";
+    EXPECT_EQ(got.order, want2.order) << threads << " threads";
+  }
+  omp_set_num_threads(saved);
+  EXPECT_GT(want2.index.size(), want.index.size());
+}
 #endif
