@@ -14,9 +14,6 @@
 namespace breakwave::bake::mps {
 namespace {
 constexpr long kMaxCells = 1L << 24;  // guards memory when a particle has run far away
-// Particles per chunk of the threaded build: some 20 chunks in the beach, so that a thread
-// whose core is busy elsewhere leaves its share to the others.
-constexpr std::size_t kChunk = 128;
 }
 
 void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>& y, double radius) {
@@ -125,19 +122,19 @@ void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double
 
 void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<double>& y, double radius,
                                const std::uint8_t* listed, NeighbourList& out) {
+  std::size_t t = 0, parts = 1;
 #ifdef _OPENMP
   if (omp_get_level() == 0) {  // called outside a parallel region: open one
 #pragma omp parallel
     build_rows(x, y, radius, listed, out);
     return;
   }
-  const bool split = omp_get_num_threads() > 1 && x.size() >= 1024;
-#else
-  const bool split = false;
+  t = static_cast<std::size_t>(omp_get_thread_num());
+  parts = static_cast<std::size_t>(omp_get_num_threads());
 #endif
   const std::size_t n = x.size();
   const double r2 = radius * radius;
-  const std::size_t parts = (n + kChunk - 1) / kChunk;
+  const bool split = parts > 1 && n >= 1024;
 #pragma omp single
   {
     bin(x, y, radius);
@@ -155,15 +152,15 @@ void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<d
     }
   }
   if (!split) return;
-  // Fixed chunks of particles, each listed into its own buffer by whichever thread is free
-  // (a thread that waits for its core does not hold the others up), then joined in chunk
-  // order: the list is the serial one for any thread count.
-#pragma omp for schedule(dynamic, 1)
-  for (std::size_t c = 0; c < parts; ++c) {
-    const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
-    Pairs& mine = chunks_[c];
-    chunk_base_[c + 1] = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data(), listed);
-  }
+  // Each thread lists a contiguous range of particles into its own buffer, the same range
+  // as its share of the step's static loops (so the pairs it writes stay in its cache); the
+  // buffers are then joined in range order, so the list is the serial one for any thread
+  // count.
+  const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
+  Pairs& mine = chunks_[t];
+  const std::size_t count = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data(), listed);
+  chunk_base_[t + 1] = count;
+#pragma omp barrier
 #pragma omp single
   {
     chunk_base_[0] = 0;
@@ -172,17 +169,13 @@ void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<d
     out.dx.resize(chunk_base_[parts]);
     out.dy.resize(chunk_base_[parts]);
   }
-#pragma omp for schedule(dynamic, 1)
-  for (std::size_t c = 0; c < parts; ++c) {
-    const std::size_t begin = c * kChunk, end = std::min(n, begin + kChunk);
-    const std::size_t base = chunk_base_[c];
-    for (std::size_t i = begin; i < end; ++i) out.offset[i + 1] += static_cast<std::int32_t>(base);
-    const Pairs& mine = chunks_[c];
-    const auto len = static_cast<std::ptrdiff_t>(chunk_base_[c + 1] - base), at = static_cast<std::ptrdiff_t>(base);
-    std::copy(mine.index.begin(), mine.index.begin() + len, out.index.begin() + at);
-    std::copy(mine.dx.begin(), mine.dx.begin() + len, out.dx.begin() + at);
-    std::copy(mine.dy.begin(), mine.dy.begin() + len, out.dy.begin() + at);
-  }
+  const std::size_t base = chunk_base_[t];
+  for (std::size_t i = begin; i < end; ++i) out.offset[i + 1] += static_cast<std::int32_t>(base);
+  const auto len = static_cast<std::ptrdiff_t>(count), at = static_cast<std::ptrdiff_t>(base);
+  std::copy(mine.index.begin(), mine.index.begin() + len, out.index.begin() + at);
+  std::copy(mine.dx.begin(), mine.dx.begin() + len, out.dx.begin() + at);
+  std::copy(mine.dy.begin(), mine.dy.begin() + len, out.dy.begin() + at);
+#pragma omp barrier
 }
 
 void NeighbourGrid::cell_order(const std::vector<double>& x, const std::vector<double>& y, double radius,

@@ -15,10 +15,6 @@ namespace {
 constexpr double kDim = 2.0;  // d in the gradient/Laplacian models
 using Index = std::int64_t;
 inline std::size_t u(Index i) { return static_cast<std::size_t>(i); }
-// Particles per chunk of a shared loop. Chunks go to whichever thread is free, so a thread
-// whose core is busy elsewhere (a shared machine) or slower does not hold up the phase, and
-// the dummy and wall rows, which do little, do not weigh on one thread.
-constexpr int kRows = 64;
 }  // namespace
 
 Status Solver::step() {
@@ -72,7 +68,7 @@ void Solver::start_of_step_pairs() {
   const double rn = settings_.re_density * settings_.l0, rl = settings_.re_laplacian * settings_.l0;
   const double c = settings_.nu * 2.0 * kDim / (lattice_.lambda * lattice_.n0_laplacian);
   const bool mixed = settings_.source == SourceTerm::mixed;
-#pragma omp for schedule(dynamic, kRows)
+#pragma omp for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     const bool viscous = c > 0.0 && p.type[i] == ParticleType::fluid;
@@ -122,7 +118,7 @@ void Solver::start_of_step_pairs() {
 void Solver::explicit_forces(double dt, double t_next) {
   Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
-#pragma omp for schedule(dynamic, kRows)
+#pragma omp for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     if (p.type[i] == ParticleType::fluid) {
@@ -148,7 +144,7 @@ void Solver::collide(double dt, int& collisions) {
   const double rc = settings_.collision_distance * settings_.l0;
   const double e = settings_.restitution;
   int hits = 0;
-#pragma omp for schedule(dynamic, kRows)
+#pragma omp for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     dvx_[i] = dvy_[i] = 0.0;
@@ -170,7 +166,7 @@ void Solver::collide(double dt, int& collisions) {
   }
 #pragma omp atomic
   collisions += hits;  // an integer sum: the same in any order
-#pragma omp for schedule(dynamic, kRows)
+#pragma omp for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     if (dvx_[i] == 0.0 && dvy_[i] == 0.0) continue;
@@ -210,7 +206,7 @@ void Solver::number_density() {
   double* gy_out = inner_gy_.data();
   const double limit = settings_.surface_beta * lattice_.n0_density;
   const double min_count = settings_.surface_neighbours * lattice_.neighbours_density;
-#pragma omp for schedule(dynamic, kRows)
+#pragma omp for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     const auto begin = u(neighbours_.offset[i]), end = u(neighbours_.offset[i + 1]);
@@ -363,7 +359,7 @@ void Solver::pressure_source(double dt, int& surface_particles) {
   auto star_vx = [&](std::size_t j) { return p.vx[j] + (p.type[j] == ParticleType::wall ? wall_gx : 0.0); };
   auto star_vy = [&](std::size_t j) { return p.vy[j] + (p.type[j] == ParticleType::wall ? wall_gy : 0.0); };
   int surface_count = 0;
-#pragma omp for schedule(dynamic, kRows) nowait
+#pragma omp for schedule(static) nowait
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     b[i] = 0.0;
@@ -454,7 +450,7 @@ void Solver::correct_velocity(double dt) {
   const double scale = -dt / settings_.rho / n0;
   // The loop reads only pressures and list data, no position or velocity: each particle
   // moves as soon as its own gradient is known.
-#pragma omp parallel for schedule(dynamic, kRows)
+#pragma omp parallel for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     if (p.type[i] != ParticleType::fluid) continue;

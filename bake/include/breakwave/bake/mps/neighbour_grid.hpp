@@ -33,7 +33,7 @@ class NeighbourGrid {
 
  private:
   void bin(const std::vector<double>& x, const std::vector<double>& y, double radius);
-  // One list (or one chunk of it): index, dx, dy per entry.
+  // One list (or one thread's part of it): index, dx, dy per entry.
   struct Pairs {
     std::vector<std::int32_t> index;
     std::vector<double> dx, dy;
@@ -51,8 +51,8 @@ class NeighbourGrid {
   std::vector<std::int32_t> sorted_;       // particles grouped by cell
   std::vector<double> sorted_x_, sorted_y_;  // their positions, contiguous per grid row
   std::vector<std::int32_t> cursor_;       // fill position per cell during binning
-  std::vector<Pairs> chunks_;              // per-chunk lists (OpenMP build)
-  std::vector<std::size_t> chunk_base_;    // where each chunk's list starts
+  std::vector<Pairs> chunks_;              // per-thread lists (OpenMP build)
+  std::vector<std::size_t> chunk_base_;    // where each thread's list starts
 };
 
 }  // namespace breakwave::bake::mps
