@@ -449,9 +449,8 @@ void Solver::correct_velocity(double dt) {
   const double n0 = lattice_.n0_density;
   const double scale = -dt / settings_.rho / n0;
   // The loop reads only pressures and list data, no position or velocity: each particle
-  // moves as soon as its own gradient is known. One thread: at some 0.05 ms a step the loop
-  // is shorter than waking a passive second thread (0.10-0.13 ms a step on 2 threads in
-  // quiet windows on the 2-core VM, 0.04-0.07 on 1).
+  // moves as soon as its own gradient is known.
+#pragma omp parallel for schedule(static)
   for (Index ii = 0; ii < n; ++ii) {
     const std::size_t i = u(ii);
     if (p.type[i] != ParticleType::fluid) continue;
