@@ -18,6 +18,8 @@ struct NeighbourList {
 class NeighbourGrid {
  public:
   // Builds the list of all pairs closer than `radius`. Buffers are reused between calls.
+  // Inside an OpenMP parallel region every thread of the team must call it (the threads
+  // share the work and all return with the list complete); outside one it opens its own.
   void build(const std::vector<double>& x, const std::vector<double>& y, double radius,
              NeighbourList& out);
   // The same with rows only for the particles whose `listed` flag is set; the others keep
