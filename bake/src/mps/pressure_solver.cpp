@@ -18,7 +18,7 @@ struct PressureSolver::Impl {
   std::vector<int> col;
   std::vector<double> val;
   Eigen::VectorXd b, x, r, z, d, q;
-  std::vector<int> row_of;      // particle -> row of a, or -1 (p = 0)
+  std::vector<int> row_of;      // particle -> row of A, or -1 (p = 0)
   std::vector<int> particle_of; // row -> particle
   std::vector<int> slot, row_end;
   std::vector<int> diag_at;
@@ -33,7 +33,7 @@ struct PressureSolver::Impl {
   // L^_ij = s_i A_ij s_j in a's layout, s_i = 1 / sqrt(d_i), and E^_i = 2 - s_i^2 A_ii.
   std::vector<double> lhat, scale, e_hat, upper_sum;
   Eigen::VectorXd t, u;
-  int rows = 0;                 // unknowns: the leading rows and columns of a
+  int rows = 0;                 // unknowns, the rows of A
   bool ic = true;
 
   bool factor_ic0();  // false if the pattern of A is not symmetric
@@ -149,6 +149,7 @@ bool PressureSolver::Impl::factor_mic() {
       dii -= value[k] * sc[j] * sc[j] * (value[k] + tau * (us[j] - value[k]));
     }
     if (!(dii >= floor * aii)) dii = aii;
+    if (!(dii > 1e-300)) dii = 1e-300;  // as IC(0): a zero row (not met: it would be free surface)
     const double si = 1.0 / std::sqrt(dii);
     sc[i] = si;
     e_hat[static_cast<std::size_t>(i)] = 2.0 - aii / dii;

@@ -101,7 +101,8 @@ std::string Solver::where(std::size_t i) const {
   char buf[256];
   std::snprintf(buf, sizeof buf, "step %lld, t = %.6f s, particle %d (%s) at (%.6g, %.6g) v = (%.6g, %.6g)",
                 static_cast<long long>(step_count_ + 1), time_, particles_.id[i],
-                particles_.type[i] == ParticleType::fluid ? "fluid" : "wall", particles_.x[i], particles_.y[i],
+                particles_.type[i] == ParticleType::fluid ? "fluid" : particles_.type[i] == ParticleType::wall ? "wall" : "dummy",
+                particles_.x[i], particles_.y[i],
                 particles_.vx[i], particles_.vy[i]);
   return buf;
 }
@@ -124,11 +125,11 @@ Status Solver::check_state() {
       return {StatusCode::internal, "MPS solver: non-finite value at " + where(i)};
     if (!outside_domain(i)) continue;
     if (p.type[i] != ParticleType::fluid)
-      return {StatusCode::internal, "MPS solver: wall particle left the domain at " + where(i)};
+      return {StatusCode::internal, "MPS solver: a wall or dummy particle left the domain at " + where(i)};
     ++escaped;
     if (static_cast<double>(escaped_ + escaped) > settings_.max_escaped_fraction * initial_fluid) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "MPS solver: %zu fluid particles left the domain, more than solver.max_escaped_fraction = %g of the fluid; the last one at ",
+      std::snprintf(buf, sizeof buf, "MPS solver: %zu fluid particle(s) left the domain, more than solver.max_escaped_fraction = %g of the fluid; the last one at ",
                     escaped_ + escaped, settings_.max_escaped_fraction);
       return {StatusCode::internal, buf + where(i)};
     }
@@ -145,7 +146,10 @@ Status Solver::check_state() {
 void Solver::reorder() {
   grid_.cell_order(particles_.x, particles_.y, list_radius(), order_);
   order_.erase(std::remove_if(order_.begin(), order_.end(),
-                              [&](std::int32_t i) { return outside_domain(static_cast<std::size_t>(i)); }),
+                              [&](std::int32_t i) {
+                                const auto k = static_cast<std::size_t>(i);
+                                return particles_.type[k] == ParticleType::fluid && outside_domain(k);
+                              }),
                order_.end());
   auto permute = [&](auto& v) {
     auto copy = v;
@@ -185,7 +189,7 @@ void Solver::build_list() {
   grid_.build(particles_.x, particles_.y, list_radius(), listed_, neighbours_);
 #pragma omp single nowait
   {
-    list_x_ = particles_.x;  // same length every time: no allocation after the first
+    list_x_ = particles_.x;  // never longer than the first: no allocation after it
     list_y_ = particles_.y;
   }
 }

@@ -1,6 +1,5 @@
-// The pressure Poisson equation of one MPS step: assembly into an Eigen sparse matrix whose
-// storage is reused between steps, and a preconditioned conjugate-gradient solve warm-started
-// from the previous pressure.
+// The pressure Poisson equation of one MPS step: assembly into row storage reused between
+// steps, and a preconditioned conjugate-gradient solve warm-started from the previous pressure.
 #pragma once
 
 #include <cstdint>
