@@ -21,6 +21,18 @@ x = [0.0, 0.1]
 y = [0.0, 0.1]
 )";
 
+// The tank with one line added to its [solver] table.
+breakwave::Result<Scene> with_solver_line(const std::string& line) {
+  return parse_scene(std::string(kTank) + "[solver]\n" + line + "\n", "solver.toml");
+}
+
+// A value outside the key's choices or range is an error that names solver.<key>.
+void expect_rejected(const std::string& key, const std::string& value) {
+  auto bad = with_solver_line(key + " = " + value);
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find("solver." + key), std::string::npos) << bad.status().message();
+}
+
 }  // namespace
 
 TEST(MpsScene, ReadsDefaultsAndValues) {
@@ -37,21 +49,32 @@ TEST(MpsScene, ReadsDefaultsAndValues) {
 }
 
 TEST(MpsScene, DivergenceModelKey) {
-  auto s = parse_scene(std::string(kTank) + "[solver]\ndivergence = \"corrected\"\n", "d.toml");
+  auto s = with_solver_line("divergence = \"corrected\"");
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_EQ(s->solver.divergence, mps::DivergenceModel::corrected);
-  auto bad = parse_scene(std::string(kTank) + "[solver]\ndivergence = \"exact\"\n", "d.toml");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("solver.divergence"), std::string::npos) << bad.status().message();
+  expect_rejected("divergence", "\"exact\"");
 }
 
 TEST(MpsScene, GradientModelKey) {
-  auto s = parse_scene(std::string(kTank) + "[solver]\ngradient = \"pmin\"\n", "g.toml");
+  auto s = with_solver_line("gradient = \"pmin\"");
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_EQ(s->solver.gradient, mps::GradientModel::pmin);
-  auto bad = parse_scene(std::string(kTank) + "[solver]\ngradient = \"exact\"\n", "g.toml");
-  ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("solver.gradient"), std::string::npos) << bad.status().message();
+  expect_rejected("gradient", "\"exact\"");
+}
+
+TEST(MpsScene, PreconditionerAndEscapeKeys) {
+  auto defaults = parse_scene(kTank, "tank.toml");
+  ASSERT_TRUE(defaults.ok()) << defaults.status().message();
+  EXPECT_EQ(defaults->solver.preconditioner, mps::Preconditioner::modified_incomplete_cholesky);
+  EXPECT_DOUBLE_EQ(defaults->solver.max_escaped_fraction, 0.01);
+  auto ic = with_solver_line("preconditioner = \"incomplete_cholesky\"");
+  ASSERT_TRUE(ic.ok()) << ic.status().message();
+  EXPECT_EQ(ic->solver.preconditioner, mps::Preconditioner::incomplete_cholesky);
+  expect_rejected("preconditioner", "\"multigrid\"");
+  auto escape = with_solver_line("max_escaped_fraction = 0.05");
+  ASSERT_TRUE(escape.ok()) << escape.status().message();
+  EXPECT_DOUBLE_EQ(escape->solver.max_escaped_fraction, 0.05);
+  expect_rejected("max_escaped_fraction", "1.5");
 }
 
 TEST(MpsScene, UnknownKeyNamesKeyAndLine) {

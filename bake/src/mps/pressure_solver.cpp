@@ -40,6 +40,7 @@ struct PressureSolver::Impl {
   bool factor_mic();  // false if the pattern of A is not symmetric
   void apply(const double* in, double* out) const;
   double multiply(const double* in, double* out) const;
+  double residual(double* out) const;
   void upper_sweep(const double* in, double* out) const;
   double eisenstat_multiply(const double* in, double* out);
   PoissonResult run(const SolverSettings& settings);
@@ -231,6 +232,17 @@ double PressureSolver::Impl::multiply(const double* in, double* out) const {
   return dq;
 }
 
+// out = b - A x, returns |out|.
+double PressureSolver::Impl::residual(double* out) const {
+  multiply(x.data(), out);
+  double rr = 0.0;
+  for (int i = 0; i < rows; ++i) {
+    out[i] = b[i] - out[i];
+    rr += out[i] * out[i];
+  }
+  return std::sqrt(rr);
+}
+
 // p = 0 for b = 0, else the solve of the chosen preconditioner (vectors sized once).
 PoissonResult PressureSolver::Impl::run(const SolverSettings& settings) {
   const double b_norm = b.head(rows).norm();
@@ -266,13 +278,7 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings, double b
   double* zp = z.data();
   double* dp = d.data();
   double* qp = q.data();
-  multiply(xp, rp);
-  double rr = 0.0;
-  for (int i = 0; i < n; ++i) {
-    rp[i] = b[i] - rp[i];
-    rr += rp[i] * rp[i];
-  }
-  double r_norm = std::sqrt(rr);
+  double r_norm = residual(rp);
   const double target = settings.tolerance * b_norm;
   apply(rp, zp);
   double rz = 0.0;
@@ -283,7 +289,7 @@ PoissonResult PressureSolver::Impl::pcg(const SolverSettings& settings, double b
   int it = 0;
   while (r_norm > target && it < settings.max_iterations) {
     const double alpha = rz / multiply(dp, qp);
-    rr = 0.0;
+    double rr = 0.0;
     for (int i = 0; i < n; ++i) {
       xp[i] += alpha * dp[i];
       rp[i] -= alpha * qp[i];
@@ -317,16 +323,8 @@ PoissonResult PressureSolver::Impl::pcg_eisenstat(const SolverSettings& settings
   double* yp = z.data();  // y^
   double* dp = d.data();
   double* qp = q.data();
-  const auto true_residual = [&] {
-    multiply(xp, qp);
-    double rr = 0.0;
-    for (int i = 0; i < n; ++i) rr += (b[i] - qp[i]) * (b[i] - qp[i]);
-    return std::sqrt(rr);
-  };
   const double target = settings.tolerance * b_norm;
-  multiply(xp, rp);
-  for (int i = 0; i < n; ++i) rp[i] = b[i] - rp[i];
-  double r_norm = r.head(n).norm();
+  double r_norm = residual(rp);
   int it = 0;
   if (r_norm > target) {
     if (!factor_mic()) {
@@ -367,7 +365,7 @@ PoissonResult PressureSolver::Impl::pcg_eisenstat(const SolverSettings& settings
       }
       upper_sweep(yp, xp);
       for (int i = 0; i < n; ++i) xp[i] *= sc[i];
-      r_norm = true_residual();
+      r_norm = residual(qp);  // q is free until the next A^ d
       if (r_norm <= target || it >= settings.max_iterations || !std::isfinite(r_norm) || rr == 0.0) break;
       goal = std::sqrt(rr) * 0.9 * target / r_norm;
     }
@@ -409,7 +407,8 @@ PoissonResult PressureSolver::solve(const Particles& particles, const NeighbourL
   const int* particle_of = m.particle_of.data();
 
   // Each row is written into its slot and stays there: the slots' gaps (dummy and zero-weight
-  // neighbours) cost no sweep, and moving the rows together cost 2-3 % of a beach step.
+  // neighbours) cost no sweep, and moving the rows together took 2.4 % of a beach profile's
+  // samples (memmove).
   // resize() keeps the allocation unless the slots grow.
   m.col.resize(static_cast<std::size_t>(std::max(slots, 1)));
   m.val.resize(static_cast<std::size_t>(std::max(slots, 1)));

@@ -11,6 +11,10 @@
 namespace breakwave::bake::mps {
 namespace {
 
+bool outside(const SolverSettings& s, double x, double y) {
+  return x < s.domain_min_x || x > s.domain_max_x || y < s.domain_min_y || y > s.domain_max_y;
+}
+
 Status bad(const std::string& what) { return {StatusCode::invalid_argument, "MPS solver: " + what}; }
 
 Status validate(const SolverSettings& s, const Particles& p, std::size_t motions) {
@@ -40,7 +44,7 @@ Status validate(const SolverSettings& s, const Particles& p, std::size_t motions
   if (p.count(ParticleType::fluid) == 0) return bad("the scene has no fluid particles");
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i])) return bad("particle " + std::to_string(p.id[i]) + " has a non-finite position");
-    if (p.x[i] < s.domain_min_x || p.x[i] > s.domain_max_x || p.y[i] < s.domain_min_y || p.y[i] > s.domain_max_y)
+    if (outside(s, p.x[i], p.y[i]))
       return bad("particle " + std::to_string(p.id[i]) + " starts outside the domain");
     if (p.motion[i] != kStaticWall && (p.motion[i] < 0 || std::size_t(p.motion[i]) >= motions))
       return bad("particle " + std::to_string(p.id[i]) + " refers to a missing wall motion");
@@ -107,11 +111,7 @@ std::string Solver::where(std::size_t i) const {
   return buf;
 }
 
-bool Solver::outside_domain(std::size_t i) const {
-  const Particles& p = particles_;
-  return p.x[i] < settings_.domain_min_x || p.x[i] > settings_.domain_max_x || p.y[i] < settings_.domain_min_y ||
-         p.y[i] > settings_.domain_max_y;
-}
+bool Solver::outside_domain(std::size_t i) const { return outside(settings_, particles_.x[i], particles_.y[i]); }
 
 // Fails on a non-finite value, a wall particle out of the domain or too much fluid lost;
 // removes the fluid particles out of the domain (see SolverSettings::domain_min_x).
