@@ -5,33 +5,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <map>
-#include <sstream>
 
 #include "simulation_helpers.hpp"
 
 using namespace breakwave::bake;
 
 namespace {
-
-std::map<std::string, std::vector<std::pair<double, double>>> read_reference() {
-  // tests/data holds the reference (BREAKWAVE_TEST_DATA_DIR points at the area folder).
-  std::ifstream in(std::string(BREAKWAVE_SOURCE_DIR) + "/tests/data/dambreak_front.csv");
-  EXPECT_TRUE(in.good());
-  std::map<std::string, std::vector<std::pair<double, double>>> sets;
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("set,", 0) == 0) continue;
-    std::istringstream row(line);
-    std::string name, t, z;
-    std::getline(row, name, ',');
-    std::getline(row, t, ',');
-    std::getline(row, z, ',');
-    sets[name].emplace_back(std::stod(t), std::stod(z));
-  }
-  return sets;
-}
 
 struct FrontErrors {
   double ko_mps = 1e30, ko_experiment = 1e30, martin_moyce = 1e30;
@@ -41,26 +20,19 @@ struct FrontErrors {
 // Runs the dam break until the front reaches the far wall; mean |dZ| against each set.
 FrontErrors run_dam_break(const std::vector<std::string>& overrides) {
   FrontErrors e;
-  const auto reference = read_reference();
+  const auto reference = test::dambreak_reference();
   EXPECT_EQ(reference.size(), 3u);
   if (reference.size() != 3u) return e;
   Scene scene;
   auto solver = test::load_solver("dambreak.toml", overrides, &scene);
   EXPECT_TRUE(solver);
   if (!solver) return e;
-  const double a = 0.25, g = 9.81, wall = scene.tank.width;
-  std::vector<double> T{0.0}, Z{a / a};
-  double iterations = 0.0;
-  while (solver->time() < scene.end_time) {
-    const breakwave::Status st = solver->step();
-    EXPECT_TRUE(st.ok()) << st.message();
-    if (!st.ok()) return e;
-    iterations += solver->last_step().poisson_iterations;
-    const double front = test::surge_front(*solver);
-    T.push_back(solver->time() * std::sqrt(2.0 * g / a));
-    Z.push_back(front / a);
-    if (front >= wall - 1e-9) break;  // reached the far wall
-  }
+  const test::SurgeFront run = test::run_surge_front(*solver, scene);
+  EXPECT_TRUE(run.status.ok()) << run.status.message();
+  if (!run.status.ok()) return e;
+  const std::vector<double>& T = run.T;
+  const std::vector<double>& Z = run.Z;
+  const double iterations = run.poisson_iterations;
   e.ko_mps = test::mean_abs_difference(T, Z, reference.at("ko_mps"), &e.n_mps);
   e.ko_experiment = test::mean_abs_difference(T, Z, reference.at("ko_experiment"), &e.n_exp);
   e.martin_moyce = test::mean_abs_difference(T, Z, reference.at("martin_moyce"), &e.n_mm);

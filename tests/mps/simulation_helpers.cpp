@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <sstream>
 
 namespace breakwave::bake::test {
 
@@ -59,6 +61,38 @@ double mean_abs_difference(const std::vector<double>& t, const std::vector<doubl
   }
   if (count != nullptr) *count = n;
   return n > 0 ? sum / n : 1e30;
+}
+
+std::map<std::string, std::vector<std::pair<double, double>>> dambreak_reference() {
+  std::ifstream in(std::string(BREAKWAVE_SOURCE_DIR) + "/tests/data/dambreak_front.csv");
+  std::map<std::string, std::vector<std::pair<double, double>>> sets;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("set,", 0) == 0) continue;
+    std::istringstream row(line);
+    std::string name, t, z;
+    std::getline(row, name, ',');
+    std::getline(row, t, ',');
+    std::getline(row, z, ',');
+    sets[name].emplace_back(std::stod(t), std::stod(z));
+  }
+  return sets;
+}
+
+SurgeFront run_surge_front(mps::Solver& solver, const Scene& scene) {
+  SurgeFront run;
+  const double a = 0.25, g = 9.81, wall = scene.tank.width;
+  while (solver.time() < scene.end_time) {
+    run.status = solver.step();
+    if (!run.status.ok()) break;
+    run.poisson_iterations += solver.last_step().poisson_iterations;
+    run.surface_particles += solver.last_step().surface_particles;
+    const double front = surge_front(solver);
+    run.T.push_back(solver.time() * std::sqrt(2.0 * g / a));
+    run.Z.push_back(front / a);
+    if (front >= wall - 1e-9) break;  // reached the far wall
+  }
+  return run;
 }
 
 }  // namespace breakwave::bake::test

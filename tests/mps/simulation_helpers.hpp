@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,18 @@ double surface_elevation(const mps::Solver& solver, double x);
 // the model linearly interpolated; `count` receives the number of points used.
 double mean_abs_difference(const std::vector<double>& t, const std::vector<double>& z,
                            const std::vector<std::pair<double, double>>& reference, int* count = nullptr);
+
+// The reference curves of tests/data/dambreak_front.csv by set name (ko_mps,
+// ko_experiment, martin_moyce), as (T, Z) points; empty if the file cannot be read.
+std::map<std::string, std::vector<std::pair<double, double>>> dambreak_reference();
+
+// The dam break's surge front, Z = x/a against T = t sqrt(2g/a) with a = 0.25 m, from T = 0
+// until the front reaches the far wall or the scene ends; `status` holds a solver failure.
+struct SurgeFront {
+  std::vector<double> T{0.0}, Z{1.0};
+  double poisson_iterations = 0.0, surface_particles = 0.0;  // summed over the steps
+  breakwave::Status status;
+};
+SurgeFront run_surge_front(mps::Solver& solver, const Scene& scene);
 
 }  // namespace breakwave::bake::test
