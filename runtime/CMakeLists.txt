@@ -9,6 +9,10 @@ target_include_directories(breakwave_runtime PUBLIC
 target_link_libraries(breakwave_runtime PUBLIC glm::glm PRIVATE PkgConfig::ZSTD)
 target_compile_definitions(breakwave_runtime PUBLIC BREAKWAVE_VERSION="${PROJECT_VERSION}")
 breakwave_warnings(breakwave_runtime)
+# The runtime's internal headers (runtime/src), for white-box tests only: not installed.
+add_library(breakwave_runtime_internals INTERFACE)
+target_include_directories(breakwave_runtime_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(breakwave_runtime_internals INTERFACE breakwave_runtime)
 # sqrt without the errno check and selects that may evaluate both sides, so the smoothing and
 # normal loops vectorise; IEEE results are unchanged (same bits, checked by the hash tests).
 target_compile_options(breakwave_runtime PRIVATE -fno-math-errno -fno-trapping-math)

@@ -1,5 +1,5 @@
 // The per-line playback position, eqs. (8)-(11) of the seed paper, with exact rate keeping.
-#include "breakwave/line_sampler.hpp"
+#include "line_sampler.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 // fBm noise table by spectral synthesis (Saupe 1988, "Algorithms for random fractals"):
 // random phases, amplitudes sqrt(P(f)), an inverse FFT along t per k-frequency, then a direct
 // sum over the few k-frequencies (rows need not be a power of two, so any K works).
-#include "breakwave/noise.hpp"
+#include "noise.hpp"
 
 #include <algorithm>
 #include <cmath>

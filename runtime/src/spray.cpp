@@ -1,5 +1,5 @@
 // Spray emitters per line, keyed by the stable splash-particle ids (paper sec. 4).
-#include "breakwave/spray.hpp"
+#include "spray.hpp"
 
 #include <algorithm>
 #include <cmath>

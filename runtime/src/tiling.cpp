@@ -1,5 +1,5 @@
 // Strip tiling between adjacent outlines: F = 1 partition, Ekoule weights, eq. (12).
-#include "breakwave/tiling.hpp"
+#include "tiling.hpp"
 
 #include <algorithm>
 #include <cmath>

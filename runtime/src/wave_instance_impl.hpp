@@ -3,10 +3,10 @@
 
 #include <vector>
 
-#include "breakwave/line_sampler.hpp"
-#include "breakwave/spray.hpp"
-#include "breakwave/tiling.hpp"
 #include "breakwave/wave_instance.hpp"
+#include "line_sampler.hpp"
+#include "spray.hpp"
+#include "tiling.hpp"
 
 namespace breakwave {
 
@@ -70,17 +70,17 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> frame_clean_start;
   std::vector<uint32_t> frame_clean_end;  // first vertex of the trailing run of clean vertices
   size_t max_vertices = 0;
-  std::vector<uint32_t> identity;      // 0, 1, 2, ...: the links between two copies of one frame
+  std::vector<uint32_t> identity;  // 0, 1, 2, ...: the links between two copies of one frame
 
   // Per-build state, sized at create.
-  std::vector<uint32_t> candidates;    // lines after thinning
-  std::vector<uint8_t> pair_visible;   // candidate pair j .. j+1 in view
-  std::vector<uint32_t> built;         // built lines, ascending
-  std::vector<uint32_t> vbase;         // first vertex of each built line (+ total)
-  std::vector<int32_t> strip_after;    // strip between built b and b + 1, or -1
-  std::vector<uint32_t> strip_first;   // built index of each strip's first line
+  std::vector<uint32_t> candidates;   // lines after thinning
+  std::vector<uint8_t> pair_visible;  // candidate pair j .. j+1 in view
+  std::vector<uint32_t> built;        // built lines, ascending
+  std::vector<uint32_t> vbase;        // first vertex of each built line (+ total)
+  std::vector<int32_t> strip_after;   // strip between built b and b + 1, or -1
+  std::vector<uint32_t> strip_first;  // built index of each strip's first line
   std::vector<uint32_t> tri_base;
-  std::vector<float> px, py, qx, qy;   // smoothed positions, double-buffered across passes
+  std::vector<float> px, py, qx, qy;  // smoothed positions, double-buffered across passes
   // Each vertex's nearest tiling neighbour on the previous / next built line, as an index into
   // that line's vertices, found once per build from the unsmoothed outlines. prev_link[b] and
   // next_link[b] point at built line b's links (its own part of prev_of / next_of, a cached
@@ -88,12 +88,12 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> prev_of, next_of;
   std::vector<const uint32_t*> prev_link, next_link;
   std::vector<uint32_t> sprite_count, sprite_base;
-  std::vector<uint32_t> last_frame;    // per line: the frame spray last saw (wrap detection)
+  std::vector<uint32_t> last_frame;  // per line: the frame spray last saw (wrap detection)
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
   bool building = false;
-  uint64_t build_number = 0;          // counts begin_build calls; keys the workers' strip caches
+  uint64_t build_number = 0;  // counts begin_build calls; keys the workers' strip caches
   BuildWorker serial;
-  std::unique_ptr<BuildPool> pool;    // build_parallel's threads; last, so it is joined first
+  std::unique_ptr<BuildPool> pool;  // build_parallel's threads; last, so it is joined first
 
   Impl();
   ~Impl();
@@ -104,7 +104,9 @@ struct WaveInstance::Impl {
   std::span<const Vec2f> line_outline(uint32_t built_index) const {
     return outline(sampler.frame(built[built_index]));
   }
-  uint32_t line_offset(uint32_t built_index) const { return frame_offset[sampler.frame(built[built_index])]; }
+  uint32_t line_offset(uint32_t built_index) const {
+    return frame_offset[sampler.frame(built[built_index])];
+  }
   float line_z(uint32_t built_index) const { return float(built[built_index]) * z_step; }
   // Built line b's positions after `level` smoothing passes: level 0 is the outline itself,
   // odd levels live in Q, even ones in P (pass p reads level p and writes level p + 1).
@@ -128,8 +130,8 @@ void add_stage_time(BuildPhase phase, double ms, FrameStats& st);
 
 // Foam of one stored frame's outline (asset units) into `foam` (one per vertex, in [0, 1]);
 // `order` is scratch. See FoamSettings.
-void outline_foam(std::span<const Vec2f> outline, std::span<const SplashParticle> splash, const FoamSettings& s,
-                  std::vector<uint32_t>& order, std::span<float> foam);
+void outline_foam(std::span<const Vec2f> outline, std::span<const SplashParticle> splash,
+                  const FoamSettings& s, std::vector<uint32_t>& order, std::span<float> foam);
 
 // Douglas-Peucker: keeps the points of `in` needed to stay within `tolerance`; endpoints kept.
 void decimate_outline(std::span<const Vec2f> in, float tolerance, std::vector<uint8_t>& keep,

@@ -3,17 +3,17 @@ add_library(breakwave_runtime_synthetic STATIC synthetic_asset.cpp)
 target_link_libraries(breakwave_runtime_synthetic PUBLIC breakwave::runtime)
 breakwave_warnings(breakwave_runtime_synthetic)
 
-breakwave_test(runtime_noise_test SOURCES noise_test.cpp LIBS breakwave::runtime LABELS unit)
-breakwave_test(runtime_line_sampler_test SOURCES line_sampler_test.cpp LIBS breakwave::runtime LABELS unit)
-breakwave_test(runtime_tiling_test SOURCES tiling_test.cpp LIBS breakwave::runtime LABELS unit)
+breakwave_test(runtime_noise_test SOURCES noise_test.cpp LIBS breakwave::runtime breakwave_runtime_internals LABELS unit)
+breakwave_test(runtime_line_sampler_test SOURCES line_sampler_test.cpp LIBS breakwave::runtime breakwave_runtime_internals LABELS unit)
+breakwave_test(runtime_tiling_test SOURCES tiling_test.cpp LIBS breakwave::runtime breakwave_runtime_internals LABELS unit)
 breakwave_test(runtime_strip_tiling_test SOURCES strip_tiling_test.cpp
-               LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
+               LIBS breakwave::runtime breakwave_runtime_internals breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_wave_instance_test SOURCES wave_instance_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_allocation_test SOURCES allocation_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_spray_test SOURCES spray_test.cpp
-               LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
+               LIBS breakwave::runtime breakwave_runtime_internals breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_foam_test SOURCES foam_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_extremes_test SOURCES extremes_test.cpp

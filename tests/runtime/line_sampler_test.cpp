@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <numeric>
 
-#include "breakwave/line_sampler.hpp"
+#include "line_sampler.hpp"
 
 namespace breakwave {
 namespace {

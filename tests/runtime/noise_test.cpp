@@ -5,7 +5,7 @@
 #include <numbers>
 #include <vector>
 
-#include "breakwave/noise.hpp"
+#include "noise.hpp"
 
 namespace breakwave {
 namespace {

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "breakwave/spray.hpp"
+#include "spray.hpp"
 #include "synthetic_asset.hpp"
 
 namespace breakwave {

@@ -5,7 +5,7 @@
 
 #include <vector>
 
-#include "breakwave/tiling.hpp"
+#include "tiling.hpp"
 #include "breakwave/wave_instance.hpp"
 #include "instance_helpers.hpp"
 #include "synthetic_asset.hpp"

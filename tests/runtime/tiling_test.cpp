@@ -6,7 +6,7 @@
 #include <numbers>
 #include <vector>
 
-#include "breakwave/tiling.hpp"
+#include "tiling.hpp"
 
 namespace breakwave {
 namespace {

@@ -18,10 +18,8 @@
 
 #include "breakwave/asset.hpp"
 #include "breakwave/frame_geometry.hpp"
-#include "breakwave/noise.hpp"
-#include "breakwave/spray.hpp"
 #include "breakwave/status.hpp"
-#include "breakwave/tiling.hpp"
+#include "breakwave/wave_settings.hpp"
 
 namespace breakwave {
 
@@ -32,51 +30,8 @@ struct View {
   bool cull = true;                         // false: build every line
 };
 
-struct SmoothingSettings {
-  float weight = 0.5f;    // second pass (sec. 3.3): p += weight * (mean of the nearest tiling
-                          //   neighbours on the adjacent lines - p), the part across the outline only
-  uint32_t passes = 1;    // 0 .. 16
-};
-
-struct LodSettings {
-  float decimation_tolerance = 0.0f;  // [m] asset units: Douglas-Peucker tolerance on outlines; 0 = off
-  float thinning_distance = 0.0f;     // [m] world: beyond d use every 2nd line, beyond 2d every 4th ...; 0 = off
-  uint32_t max_thinning = 8;          // largest line stride (power of two, 1 .. 64)
-};
-
-// Per-vertex foam (FrameGeometry's SurfaceVertex::foam): whitecaps where the wave breaks.
-// Computed once per stored frame at create (the outlines are fixed), so a build only copies
-// it. Two cues, the larger wins: the overturning lip (the outline runs backwards, against
-// the wave travel, on the underside of a curl; spread along the outline from there so the
-// tip and the top of the curl foam too) and splash candidates of that frame near the vertex.
-struct FoamSettings {
-  bool enabled = true;          // false: foam is 0 everywhere
-  float lip_spread = 0.06f;     // [m] asset units: foam falls off linearly over this arc length
-                                //   from where the outline runs backwards
-  float splash_radius = 0.04f;  // [m] asset units: splash candidates this close add foam
-  float splash_full = 3.0f;     // kernel-weighted candidates that make full foam (> 0)
-};
-
-struct WaveSettings {
-  uint64_t seed = 1;
-  uint32_t lines = 256;          // n: parallel 2D lines along z (1 .. 65536)
-  float line_spacing = 0.02f;    // distance between lines along z, in asset metres
-  float world_scale = 1.0f;      // lambda: lengths x lambda, times x sqrt(lambda) (Froude)
-  double tick_hz = 60.0;         // sampler steps per second of playback (one step of eq. 8)
-  double ds = 0.0;               // base rate: stored frames per tick; 0 = real time, i.e.
-                                 //   1 / (tick_hz * frame_interval * sqrt(world_scale))
-  uint32_t dk = 20;              // lines move on dk noise rows each time t wraps the table; 0 = off
-  NoiseSettings noise;           // fBm: beta 2, table length 1024, values in [0.75, 1.25]
-  SpraySettings spray;
-  SmoothingSettings smoothing;
-  FoamSettings foam;
-  LodSettings lod;
-  TilingWeights tiling_weights = TilingWeights::ekoule;
-};
-
-WaveSettings default_wave_settings();
-
 class WaveInstance;
+class SpraySystem;  // internal (runtime/src/spray.hpp), for white-box tests
 using WaveInstancePtr = std::unique_ptr<WaveInstance>;
 
 // Scratch one thread needs to run build stages (tiling and neighbour sums). Make one per
@@ -97,8 +52,8 @@ enum class BuildPhase : uint8_t { tiling, smoothing, normals, spray };
 // The stages of a build, run in order; items of one stage are independent.
 struct BuildPlan {
   uint32_t stage_count = 0;
-  std::array<uint32_t, 24> items{};     // items of each stage (lines or strips)
-  std::array<BuildPhase, 24> phase{};   // the phase of each stage, for a job system's timings
+  std::array<uint32_t, 24> items{};    // items of each stage (lines or strips)
+  std::array<BuildPhase, 24> phase{};  // the phase of each stage, for a job system's timings
 };
 
 class WaveInstance {
@@ -120,14 +75,15 @@ class WaveInstance {
   // any ranges on any threads (one worker each), all ranges of s done before s + 1; then
   // end_build(). `out` must stay the same object throughout.
   Result<BuildPlan> begin_build(const View& view, FrameGeometry& out);
-  void run_stage(uint32_t stage, uint32_t begin, uint32_t end, BuildWorker& worker, FrameGeometry& out);
+  void run_stage(uint32_t stage, uint32_t begin, uint32_t end, BuildWorker& worker,
+                 FrameGeometry& out);
   Status end_build(FrameGeometry& out);
   BuildWorker make_worker() const;
 
   const WaveSettings& settings() const;
-  uint64_t ticks() const;           // sampler steps taken
-  double time_seconds() const;      // playback time: ticks / tick_hz + the remainder
-  double base_rate() const;         // ds actually used [stored frames per tick]
+  uint64_t ticks() const;                    // sampler steps taken
+  double time_seconds() const;               // playback time: ticks / tick_hz + the remainder
+  double base_rate() const;                  // ds actually used [stored frames per tick]
   uint32_t line_frame(uint32_t line) const;  // the stored frame line k shows now
   const SpraySystem& spray() const;
 

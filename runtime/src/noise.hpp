@@ -11,15 +11,9 @@
 #include <vector>
 
 #include "breakwave/status.hpp"
+#include "breakwave/wave_settings.hpp"
 
 namespace breakwave {
-
-struct NoiseSettings {
-  float beta = 2.0f;             // spectral exponent: power ~ 1/f^beta, 0 (white) .. 4; H = (beta-1)/2
-  uint32_t octaves = 16;         // frequency octaves along t kept (1 .. 16); fewer = smoother
-  uint32_t table_length = 1024;  // T: columns in t, a power of two in [16, 65536]
-  float amplitude = 0.25f;       // values in [1 - a, 1 + a], a in [0, 0.5]
-};
 
 Status validate_noise_settings(const NoiseSettings& s);
 
@@ -31,7 +25,9 @@ class NoiseTable {
   uint32_t rows() const { return rows_; }
   uint32_t columns() const { return columns_; }
   // The stored value; value(k, t) with the mean correction is what the sampler uses.
-  float stored(uint32_t row, uint32_t column) const { return values_[size_t(row) * columns_ + column]; }
+  float stored(uint32_t row, uint32_t column) const {
+    return values_[size_t(row) * columns_ + column];
+  }
   // Noise(k, t) with k and t taken cyclically. The float table's mean differs from 1 by a
   // rounding residue; `mean_correction` removes it so a full cycle averages 1 to ~1e-15.
   double value(uint64_t row, uint64_t column) const {

@@ -15,16 +15,16 @@
 #include <span>
 #include <vector>
 
-#include "breakwave/noise.hpp"
 #include "breakwave/status.hpp"
+#include "noise.hpp"
 
 namespace breakwave {
 
 struct LineSamplerSettings {
   uint32_t lines = 256;
-  uint32_t frames = 1;     // F: stored frames in the loop segment
-  double ds = 0.5;         // base rate: stored frames per tick (>= 0)
-  uint32_t dk = 20;        // rows the lines move on each time t wraps the table; 0 = never
+  uint32_t frames = 1;  // F: stored frames in the loop segment
+  double ds = 0.5;      // base rate: stored frames per tick (>= 0)
+  uint32_t dk = 20;     // rows the lines move on each time t wraps the table; 0 = never
   NoiseSettings noise;
   uint64_t seed = 1;
 };
@@ -40,7 +40,9 @@ class LineSampler {
 
   // One tick for every line. Allocation-free.
   void step();
-  void step(uint64_t ticks) { for (uint64_t i = 0; i < ticks; ++i) step(); }
+  void step(uint64_t ticks) {
+    for (uint64_t i = 0; i < ticks; ++i) step();
+  }
 
   uint64_t tick() const { return tick_; }
   uint32_t lines() const { return uint32_t(frame_.size()); }

@@ -12,23 +12,9 @@
 #include "breakwave/asset.hpp"
 #include "breakwave/frame_geometry.hpp"
 #include "breakwave/status.hpp"
+#include "breakwave/wave_settings.hpp"
 
 namespace breakwave {
-
-struct SpraySettings {
-  bool enabled = true;
-  float threshold_min = 0.80f;            // per-line n/n0 threshold, uniform in [min, max]
-  float threshold_max = 0.95f;
-  float sprites_per_speed = 1.5f;         // extra sprites per m/s of source speed (asset units)
-  uint32_t max_sprites_per_particle = 8;  // 1 .. 64
-  float lifespan_min = 0.4f;              // [s] asset time, x sqrt(world_scale) at playback
-  float lifespan_max = 1.5f;
-  float size = 0.012f;                    // sprite diameter [m] asset units, x world_scale
-  float spread = 0.015f;                  // sprites scatter this far around the source [m]
-  std::array<float, 4> spray_colour{1.0f, 1.0f, 1.0f, 0.9f};
-  std::array<float, 4> water_colour{0.12f, 0.32f, 0.42f, 0.8f};
-  uint32_t max_sprites = 262144;          // cap on sprites per frame (buffer size)
-};
 
 Status validate_spray_settings(const SpraySettings& s);
 
@@ -39,33 +25,33 @@ uint32_t spray_sprites_for_speed(const SpraySettings& s, float speed);
 class SpraySystem {
  public:
   struct Emitter {
-    uint32_t id;          // source particle
-    uint32_t sprites;     // white sprites while alive
+    uint32_t id;       // source particle
+    uint32_t sprites;  // white sprites while alive
     uint64_t birth_tick;
     uint64_t life_ticks;  // lifespan in sampler ticks
     uint64_t seed;        // per-emitter random bits
     uint32_t particle;    // index of the source in the frame's splash list at the last update
   };
 
-  static Result<SpraySystem> create(const SpraySettings& settings, uint32_t lines, size_t max_splash,
-                                    uint64_t seed, double tick_seconds, double time_scale);
+  static Result<SpraySystem> create(const SpraySettings& settings, uint32_t lines,
+                                    size_t max_splash, uint64_t seed, double tick_seconds,
+                                    double time_scale);
 
   float threshold(uint32_t line) const { return thresholds_[line]; }
   // Brings line k's emitters up to date with the frame it shows now; `restart` (the line wrapped
   // to the start of the segment) drops them. Returns the sprites emit_line will write.
   uint32_t update_line(uint32_t line, FrameView frame, uint64_t tick, bool restart);
   // Writes line k's sprites (as counted by update_line) for the frame it shows.
-  void emit_line(uint32_t line, FrameView frame, uint64_t tick, float z, float scale, SpraySprite* out) const;
-  std::span<const Emitter> emitters(uint32_t line) const {
-    return {current(line), counts_[line]};
-  }
+  void emit_line(uint32_t line, FrameView frame, uint64_t tick, float z, float scale,
+                 SpraySprite* out) const;
+  std::span<const Emitter> emitters(uint32_t line) const { return {current(line), counts_[line]}; }
   const SpraySettings& settings() const { return settings_; }
 
  private:
   SpraySettings settings_;
   uint64_t seed_ = 0;
   double tick_seconds_ = 1.0 / 60, time_scale_ = 1;
-  size_t capacity_ = 0;                // emitters per line (max splash particles)
+  size_t capacity_ = 0;  // emitters per line (max splash particles)
   std::vector<float> thresholds_;
   // [line][2][capacity], sorted by id: each line's current state and the next one (written
   // by update_line, which then flips side_ instead of copying).
@@ -73,7 +59,9 @@ class SpraySystem {
   std::vector<uint8_t> side_;
   std::vector<uint32_t> counts_;
   // data() + offset, not &v[offset]: with no splash particles (capacity 0) the vector is empty.
-  const Emitter* current(uint32_t line) const { return emitters_.data() + (2 * size_t(line) + side_[line]) * capacity_; }
+  const Emitter* current(uint32_t line) const {
+    return emitters_.data() + (2 * size_t(line) + side_[line]) * capacity_;
+  }
 };
 
 }  // namespace breakwave

@@ -15,13 +15,9 @@
 #include <vector>
 
 #include "breakwave/asset.hpp"
+#include "breakwave/wave_settings.hpp"
 
 namespace breakwave {
-
-enum class TilingWeights {
-  ekoule,      // hull-projected lengths (Ekoule et al. 1991): the default
-  arc_length,  // plain normalised edge length, for comparison
-};
 
 struct TilingOptions {
   TilingWeights weights = TilingWeights::ekoule;
@@ -49,7 +45,7 @@ class TilingScratch {
 
  private:
   friend struct TilingWork;
-  std::vector<float> bound;             // suffix minima of x
+  std::vector<float> bound;  // suffix minima of x
   std::vector<uint32_t> clean_a, clean_b;
   std::vector<CrossEdge> cuts;
   std::vector<float> weight_a, weight_b;
@@ -62,8 +58,9 @@ class TilingScratch {
 // each: base_a + i for outline a, base_b + j for outline b; counter-clockwise seen from +y
 // when a lies at smaller z than b) and strip_edge_count(na, nb) cross edges to `edges`.
 // Deterministic; allocation-free once `scratch` has reserved max(na, nb).
-void tile_strip(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t base_a, uint32_t base_b,
-                const TilingOptions& options, TilingScratch& scratch, uint32_t* triangles, CrossEdge* edges);
+void tile_strip(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t base_a,
+                uint32_t base_b, const TilingOptions& options, TilingScratch& scratch,
+                uint32_t* triangles, CrossEdge* edges);
 
 // The normalised cumulative weights W_0 = 0 .. W_m = 1 of the chain p (exposed for tests).
 void chain_weights(std::span<const Vec2f> p, TilingWeights weights, TilingScratch& scratch,

@@ -1,0 +1,83 @@
+// The settings of a WaveInstance, with their documented defaults (default_wave_settings()).
+// Public: a game fills these in; the classes that use them are internal to the runtime.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace breakwave {
+
+struct NoiseSettings {
+  float beta = 2.0f;      // spectral exponent: power ~ 1/f^beta, 0 (white) .. 4; H = (beta-1)/2
+  uint32_t octaves = 16;  // frequency octaves along t kept (1 .. 16); fewer = smoother
+  uint32_t table_length = 1024;  // T: columns in t, a power of two in [16, 65536]
+  float amplitude = 0.25f;       // values in [1 - a, 1 + a], a in [0, 0.5]
+};
+
+enum class TilingWeights {
+  ekoule,      // hull-projected lengths (Ekoule et al. 1991): the default
+  arc_length,  // plain normalised edge length, for comparison
+};
+
+struct SpraySettings {
+  bool enabled = true;
+  float threshold_min = 0.80f;  // per-line n/n0 threshold, uniform in [min, max]
+  float threshold_max = 0.95f;
+  float sprites_per_speed = 1.5f;         // extra sprites per m/s of source speed (asset units)
+  uint32_t max_sprites_per_particle = 8;  // 1 .. 64
+  float lifespan_min = 0.4f;              // [s] asset time, x sqrt(world_scale) at playback
+  float lifespan_max = 1.5f;
+  float size = 0.012f;    // sprite diameter [m] asset units, x world_scale
+  float spread = 0.015f;  // sprites scatter this far around the source [m]
+  std::array<float, 4> spray_colour{1.0f, 1.0f, 1.0f, 0.9f};
+  std::array<float, 4> water_colour{0.12f, 0.32f, 0.42f, 0.8f};
+  uint32_t max_sprites = 262144;  // cap on sprites per frame (buffer size)
+};
+
+struct SmoothingSettings {
+  float weight = 0.5f;  // second pass (sec. 3.3): p += weight * (mean of the nearest tiling
+                        //   neighbours on the adjacent lines - p), the part across the outline only
+  uint32_t passes = 1;  // 0 .. 16
+};
+
+struct LodSettings {
+  float decimation_tolerance =
+      0.0f;  // [m] asset units: Douglas-Peucker tolerance on outlines; 0 = off
+  float thinning_distance =
+      0.0f;  // [m] world: beyond d use every 2nd line, beyond 2d every 4th ...; 0 = off
+  uint32_t max_thinning = 8;  // largest line stride (power of two, 1 .. 64)
+};
+
+// Per-vertex foam (FrameGeometry's SurfaceVertex::foam): whitecaps where the wave breaks.
+// Computed once per stored frame at create (the outlines are fixed), so a build only copies
+// it. Two cues, the larger wins: the overturning lip (the outline runs backwards, against
+// the wave travel, on the underside of a curl; spread along the outline from there so the
+// tip and the top of the curl foam too) and splash candidates of that frame near the vertex.
+struct FoamSettings {
+  bool enabled = true;          // false: foam is 0 everywhere
+  float lip_spread = 0.06f;     // [m] asset units: foam falls off linearly over this arc length
+                                //   from where the outline runs backwards
+  float splash_radius = 0.04f;  // [m] asset units: splash candidates this close add foam
+  float splash_full = 3.0f;     // kernel-weighted candidates that make full foam (> 0)
+};
+
+struct WaveSettings {
+  uint64_t seed = 1;
+  uint32_t lines = 256;        // n: parallel 2D lines along z (1 .. 65536)
+  float line_spacing = 0.02f;  // distance between lines along z, in asset metres
+  float world_scale = 1.0f;    // lambda: lengths x lambda, times x sqrt(lambda) (Froude)
+  double tick_hz = 60.0;       // sampler steps per second of playback (one step of eq. 8)
+  double ds = 0.0;             // base rate: stored frames per tick; 0 = real time, i.e.
+                               //   1 / (tick_hz * frame_interval * sqrt(world_scale))
+  uint32_t dk = 20;            // lines move on dk noise rows each time t wraps the table; 0 = off
+  NoiseSettings noise;         // fBm: beta 2, table length 1024, values in [0.75, 1.25]
+  SpraySettings spray;
+  SmoothingSettings smoothing;
+  FoamSettings foam;
+  LodSettings lod;
+  TilingWeights tiling_weights = TilingWeights::ekoule;
+};
+
+WaveSettings default_wave_settings();
+
+}  // namespace breakwave
