@@ -21,4 +21,6 @@ file(GLOB BREAKWAVE_BAKE_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 add_executable(breakwave-bake ${BREAKWAVE_BAKE_TOOL_SOURCES})
 target_link_libraries(breakwave-bake PRIVATE breakwave::bake CLI11::CLI11)
 breakwave_warnings(breakwave-bake)
+# `plan` reads the trade study's curves from the source tree unless --curves names a file.
+target_compile_definitions(breakwave-bake PRIVATE BREAKWAVE_TRADE_CURVES="${PROJECT_SOURCE_DIR}/data/trade/curves.toml")
 install(TARGETS breakwave-bake RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

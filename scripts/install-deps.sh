@@ -13,9 +13,16 @@ PACKAGES=(
   clang libclang-rt-14-dev
 )
 
+# Optional: only scripts/trade-report.sh needs it, to draw docs/images/trade-*.png
+# (`./scripts/install-deps.sh --plots` installs the list above and these).
+PLOT_PACKAGES=(gnuplot-nox)
+
 if [[ "${1:-}" == "--list" ]]; then
   printf '%s\n' "${PACKAGES[@]}"
   exit 0
+fi
+if [[ "${1:-}" == "--plots" ]]; then
+  PACKAGES+=("${PLOT_PACKAGES[@]}")
 fi
 
 missing=()

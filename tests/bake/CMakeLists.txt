@@ -7,6 +7,19 @@ breakwave_test(test_bake_job
   LIBS breakwave::bake
   LABELS unit)
 
+# The planner's pick logic on a small curves file (trade_plan.hpp).
+breakwave_test(test_trade_plan
+  SOURCES plan_test.cpp
+  LIBS breakwave::bake
+  LABELS unit)
+
+# The planner's runtime picks on a short default beach bake: surface error in pixels under
+# the tolerance (about 15-50 s of CPU for the bake).
+breakwave_test(test_trade_plan_beach
+  SOURCES plan_beach_test.cpp
+  LIBS breakwave::bake breakwave_surface_error
+  LABELS validation)
+
 # The default beach as shipped (about a minute of CPU): overturning and splash candidates.
 breakwave_test(test_beach_validation
   SOURCES beach_validation_test.cpp

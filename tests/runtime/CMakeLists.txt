@@ -26,7 +26,13 @@ if(BREAKWAVE_BUILD_BENCHMARKS)
   breakwave_warnings(bench_runtime)
 endif()
 
-# lod_error: surface error of each LOD knob against its time saving (a measurement, not a test).
+# Surface error between two builds, in metres and pixels: lod_error and the planner's test.
+add_library(breakwave_surface_error STATIC surface_error.cpp)
+target_link_libraries(breakwave_surface_error PUBLIC breakwave::runtime)
+target_include_directories(breakwave_surface_error PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+breakwave_warnings(breakwave_surface_error)
+
+# lod_error: surface error of each quality knob against its time saving (a measurement, not a test).
 add_executable(lod_error lod_error.cpp)
-target_link_libraries(lod_error PRIVATE breakwave::runtime breakwave_runtime_synthetic)
+target_link_libraries(lod_error PRIVATE breakwave::runtime breakwave_runtime_synthetic breakwave_surface_error)
 breakwave_warnings(lod_error)

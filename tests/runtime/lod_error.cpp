@@ -1,17 +1,28 @@
-// lod_error: the surface error each level-of-detail knob introduces (RMS and max distance from
-// the full-quality surface's vertices to the LOD surface) next to the build time it saves
-// (median thread-CPU time of build() over many frames). Prints a Markdown table.
+// lod_error: the surface error each quality knob introduces (distance from the full-quality
+// surface's vertices to the knob's surface, in millimetres and in pixels for a stated camera)
+// next to the build time it saves (median thread-CPU time of build() over many frames). Prints
+// a Markdown table; --json writes the same rows for scripts/trade/analyse.py.
 //
-//   build-*/tests/runtime/lod_error [frames] [smoothing passes for every row, default 1]
+//   build-*/tests/runtime/lod_error [frames] [smoothing passes]       the synthetic asset
+//   build-*/tests/runtime/lod_error --asset WAVE.bwave [--frames N] [--json FILE]
+//       [--eye X,Y,Z] [--fov DEG] [--height PX]                          a baked asset
+//
+// Knobs against full quality (256 lines, one smoothing pass, no LOD): outline decimation,
+// distance thinning, smoothing passes, the spray cap and, with an asset, the line stride
+// (every s-th line everywhere, which is the surface of 256/s lines at s times the spacing)
+// and the line count's cost (16 .. 1024 lines at full quality; no error column).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
+#include <fstream>
 #include <string>
 #include <vector>
 
 #include "breakwave/wave_instance.hpp"
+#include "surface_error.hpp"
 #include "synthetic_asset.hpp"
 
 namespace breakwave {
@@ -23,146 +34,151 @@ double thread_ms() {
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
-struct P3 {
-  float x, y, z;
-};
-P3 sub(P3 a, P3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-float dot(P3 a, P3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-
-// Squared distance from p to triangle abc (Ericson, Real-Time Collision Detection 5.1.5).
-float dist2_point_triangle(P3 p, P3 a, P3 b, P3 c) {
-  const P3 ab = sub(b, a), ac = sub(c, a), ap = sub(p, a);
-  const float d1 = dot(ab, ap), d2 = dot(ac, ap);
-  const auto d2of = [&](P3 q) { const P3 d = sub(p, q); return dot(d, d); };
-  if (d1 <= 0 && d2 <= 0) return d2of(a);
-  const P3 bp = sub(p, b);
-  const float d3 = dot(ab, bp), d4 = dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return d2of(b);
-  const float vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) {
-    const float v = d1 / (d1 - d3);
-    return d2of({a.x + v * ab.x, a.y + v * ab.y, a.z + v * ab.z});
-  }
-  const P3 cp = sub(p, c);
-  const float d5 = dot(ab, cp), d6 = dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return d2of(c);
-  const float vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) {
-    const float w = d2 / (d2 - d6);
-    return d2of({a.x + w * ac.x, a.y + w * ac.y, a.z + w * ac.z});
-  }
-  const float va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) {
-    const float w = (d4 - d3) / ((d4 - d3) + (d5 - d6));
-    const P3 bc = sub(c, b);
-    return d2of({b.x + w * bc.x, b.y + w * bc.y, b.z + w * bc.z});
-  }
-  const float denom = 1.0f / (va + vb + vc);
-  const float v = vb * denom, w = vc * denom;
-  return d2of({a.x + ab.x * v + ac.x * w, a.y + ab.y * v + ac.y * w, a.z + ab.z * v + ac.z * w});
-}
-
-struct Error {
-  double rms = 0, max = 0;
-  size_t samples = 0;
-};
-
-// Distances from every vertex of `full` to the triangles of `lod` whose z range holds it.
-void accumulate_error(const FrameGeometry& full, const FrameGeometry& lod, Error& e, double& sum2) {
-  struct Tri {
-    P3 a, b, c;
-    float z0, z1, x0, x1, y0, y1;
-  };
-  std::vector<Tri> tris;
-  for (size_t t = 0; t < lod.indices.size(); t += 3) {
-    const auto v = [&](size_t i) {
-      const SurfaceVertex& s = lod.vertices[lod.indices[t + i]];
-      return P3{s.px, s.py, s.pz};
-    };
-    Tri r{v(0), v(1), v(2), 0, 0, 0, 0, 0, 0};
-    r.z0 = std::min({r.a.z, r.b.z, r.c.z}), r.z1 = std::max({r.a.z, r.b.z, r.c.z});
-    r.x0 = std::min({r.a.x, r.b.x, r.c.x}), r.x1 = std::max({r.a.x, r.b.x, r.c.x});
-    r.y0 = std::min({r.a.y, r.b.y, r.c.y}), r.y1 = std::max({r.a.y, r.b.y, r.c.y});
-    tris.push_back(r);
-  }
-  // Triangles come strip by strip, in increasing z: index the runs of equal z range.
-  struct Strip {
-    float z0, z1;
-    size_t first, last;
-  };
-  std::vector<Strip> strips;
-  for (size_t t = 0; t < tris.size(); ++t) {
-    if (strips.empty() || strips.back().z0 != tris[t].z0 || strips.back().z1 != tris[t].z1)
-      strips.push_back({tris[t].z0, tris[t].z1, t, t});
-    strips.back().last = t + 1;
-  }
-  for (const SurfaceVertex& s : full.vertices) {
-    const P3 p{s.px, s.py, s.pz};
-    float best = INFINITY;
-    auto it = std::lower_bound(strips.begin(), strips.end(), p.z - 1e-6f,
-                               [](const Strip& st, float z) { return st.z1 < z; });
-    for (; it != strips.end() && it->z0 <= p.z + 1e-6f; ++it)
-      for (size_t i = it->first; i < it->last; ++i) {
-        const Tri& t = tris[i];
-        const float dx = std::max({t.x0 - p.x, p.x - t.x1, 0.0f}), dy = std::max({t.y0 - p.y, p.y - t.y1, 0.0f});
-        if (dx * dx + dy * dy >= best) continue;
-        best = std::min(best, dist2_point_triangle(p, t.a, t.b, t.c));
-      }
-    if (!std::isfinite(best)) continue;  // outside the LOD surface's z range (culled)
-    const double d = std::sqrt(double(best));
-    sum2 += d * d;
-    e.max = std::max(e.max, d);
-    ++e.samples;
-  }
-}
-
 struct Knob {
-  std::string name;
+  std::string group, name;
+  double value = 0;  // the knob's setting, for the curves (mm, m, passes, sprites, lines)
   WaveSettings settings;
+  bool measure_error = true;
 };
+
+struct Options {
+  std::string asset, json;
+  int frames = 60;
+  int passes = 1;
+  testing::ErrorCamera camera;
+  bool legacy = true;
+};
+
+bool parse(int argc, char** argv, Options& o) {
+  o.camera.eye = {3.0f, 1.5f, -1.0f};  // the synthetic asset: 1 m before line 0
+  if (argc > 1 && std::strncmp(argv[1], "--", 2) != 0) {
+    o.frames = std::max(10, std::atoi(argv[1]));
+    if (argc > 2) o.passes = std::clamp(std::atoi(argv[2]), 0, 16);
+    return true;
+  }
+  o.legacy = false;
+  o.camera.eye = {
+      2.5f, 1.0f,
+      -1.0f};  // the beach: over the break zone, 1 m before line 0, 0.7 m above still water
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : nullptr;
+    if (v == nullptr) return false;
+    ++i;
+    if (a == "--asset")
+      o.asset = v;
+    else if (a == "--json")
+      o.json = v;
+    else if (a == "--frames")
+      o.frames = std::max(10, std::atoi(v));
+    else if (a == "--fov")
+      o.camera.fov_y_degrees = float(std::atof(v));
+    else if (a == "--height")
+      o.camera.height_px = uint32_t(std::max(1, std::atoi(v)));
+    else if (a == "--eye") {
+      if (std::sscanf(v, "%f,%f,%f", &o.camera.eye[0], &o.camera.eye[1], &o.camera.eye[2]) != 3)
+        return false;
+    } else
+      return false;
+  }
+  return true;
+}
+
+std::vector<Knob> make_knobs(const WaveSettings& base, bool with_lines) {
+  std::vector<Knob> knobs;
+  knobs.push_back(
+      {"full",
+       "full quality (256 lines, smoothing passes " + std::to_string(base.smoothing.passes) + ")",
+       0, base, true});
+  for (float tol : {0.0005f, 0.001f, 0.002f, 0.005f, 0.01f}) {
+    Knob k{"decimation", "decimation " + std::to_string(tol * 1000).substr(0, 3) + " mm",
+           tol * 1000, base, true};
+    k.settings.lod.decimation_tolerance = tol;
+    knobs.push_back(k);
+  }
+  for (float d : {4.0f, 2.0f, 1.0f}) {
+    Knob k{"thinning", "thinning from " + std::to_string(d).substr(0, 3) + " m", d, base, true};
+    k.settings.lod.thinning_distance = d;
+    knobs.push_back(k);
+  }
+  for (uint32_t p : {0u, 1u, 2u, 3u}) {
+    if (p == base.smoothing.passes) continue;
+    Knob k{"smoothing", "smoothing passes " + std::to_string(p), double(p), base, true};
+    k.settings.smoothing.passes = p;
+    knobs.push_back(k);
+  }
+  for (uint32_t cap : {1024u, 256u, 64u, 0u}) {
+    Knob k{"spray",
+           cap ? "spray cap " + std::to_string(cap) + " sprites" : std::string("spray off"),
+           double(cap), base, true};
+    k.settings.spray.max_sprites = cap;
+    k.settings.spray.enabled = cap > 0;
+    knobs.push_back(k);
+  }
+  if (!with_lines) return knobs;
+  for (uint32_t s : {2u, 4u, 8u, 16u}) {
+    // Thinning from (almost) zero distance with a fixed stride: every s-th line everywhere.
+    Knob k{"stride",
+           "every " + std::to_string(s) + " lines (" + std::to_string(base.lines / s) + " lines)",
+           double(s), base, true};
+    k.settings.lod.thinning_distance = 1e-4f;
+    k.settings.lod.max_thinning = s;
+    knobs.push_back(k);
+  }
+  for (uint32_t n : {16u, 32u, 64u, 128u, 512u, 1024u}) {
+    Knob k{"lines", std::to_string(n) + " lines (cost only)", double(n), base, false};
+    k.settings.lines = n;
+    knobs.push_back(k);
+  }
+  return knobs;
+}
 
 }  // namespace
 }  // namespace breakwave
 
 int main(int argc, char** argv) {
   using namespace breakwave;
-  const int frames = argc > 1 ? std::max(10, std::atoi(argv[1])) : 60;
-  auto asset = testing::make_synthetic_asset();
+  Options o;
+  if (!parse(argc, argv, o) || (!o.legacy && o.asset.empty())) {
+    std::fprintf(
+        stderr,
+        "usage: lod_error [frames] [smoothing passes]\n"
+        "       lod_error --asset WAVE.bwave [--frames N] [--json FILE] [--eye X,Y,Z] [--fov DEG] "
+        "[--height PX]\n");
+    return 2;
+  }
+  std::shared_ptr<const Asset> asset;
+  if (o.legacy) {
+    asset = testing::make_synthetic_asset();
+  } else {
+    auto loaded = Asset::load_file(o.asset);
+    if (!loaded.ok()) {
+      std::fprintf(stderr, "lod_error: %s\n", loaded.status().message().c_str());
+      return 1;
+    }
+    asset = loaded.value();
+  }
   WaveSettings base;  // 256 lines, defaults
-  if (argc > 2) base.smoothing.passes = uint32_t(std::clamp(std::atoi(argv[2]), 0, 16));
+  base.smoothing.passes = uint32_t(o.passes);
   View view;
-  view.eye = {3.0f, 1.5f, -1.0f};  // 1 m before line 0, looking along the crest
-  std::vector<Knob> knobs;
-  knobs.push_back({"full quality (256 lines, smoothing passes " + std::to_string(base.smoothing.passes) + ")", base});
-  for (float tol : {0.0005f, 0.001f, 0.002f, 0.005f}) {
-    Knob k{"decimation " + std::to_string(tol * 1000).substr(0, 3) + " mm", base};
-    k.settings.lod.decimation_tolerance = tol;
-    knobs.push_back(k);
-  }
-  for (float d : {4.0f, 2.0f, 1.0f}) {
-    Knob k{"thinning from " + std::to_string(d).substr(0, 3) + " m", base};
-    k.settings.lod.thinning_distance = d;
-    knobs.push_back(k);
-  }
-  for (uint32_t p : {0u, 2u}) {
-    Knob k{"smoothing passes " + std::to_string(p), base};
-    k.settings.smoothing.passes = p;
-    knobs.push_back(k);
-  }
-  {
-    Knob k{"spray off", base};
-    k.settings.spray.enabled = false;
-    knobs.push_back(k);
-  }
+  view.eye = o.camera.eye;  // looking along the crest; no frustum: every line is built
+  view.cull = false;
+  const std::vector<Knob> knobs = make_knobs(base, !o.legacy);
   // All knobs run side by side, frame by frame (interleaved, so machine load hits them alike);
   // knob 0 is the full-quality reference and has the same state as every other instance.
   std::vector<WaveInstancePtr> inst;
-  for (const Knob& k : knobs) inst.push_back(WaveInstance::create(asset, k.settings).value());
+  for (const Knob& k : knobs) {
+    auto made = WaveInstance::create(asset, k.settings);
+    if (!made.ok()) {
+      std::fprintf(stderr, "lod_error: %s: %s\n", k.name.c_str(), made.status().message().c_str());
+      return 1;
+    }
+    inst.push_back(std::move(made.value()));
+  }
   std::vector<FrameGeometry> geo(knobs.size());
   std::vector<std::vector<double>> times(knobs.size());
-  std::vector<Error> err(knobs.size());
-  std::vector<double> sum2(knobs.size(), 0.0);
-  for (int f = 0; f < 240 + frames; ++f) {
+  std::vector<testing::SurfaceErrorMeter> err(knobs.size(), testing::SurfaceErrorMeter(o.camera));
+  for (int f = 0; f < 240 + o.frames; ++f) {
     for (size_t k = 0; k < knobs.size(); ++k) {
       inst[k]->advance(1.0 / 60);
       const double t0 = thread_ms();
@@ -171,19 +187,67 @@ int main(int argc, char** argv) {
       if (f >= 240) times[k].push_back(t1 - t0);  // after a warm-up with lips and spray present
     }
     if (f >= 240 && f % 10 == 0)
-      for (size_t k = 1; k < knobs.size(); ++k) accumulate_error(geo[0], geo[k], err[k], sum2[k]);
+      for (size_t k = 1; k < knobs.size(); ++k)
+        if (knobs[k].measure_error) err[k].add(geo[0], geo[k]);
   }
-  std::printf("| knob | build ms (median) | saving | vertices | RMS error [mm] | max error [mm] |\n");
-  std::printf("|---|---|---|---|---|---|\n");
+  const double focal = o.camera.focal_px();
+  std::printf(
+      "camera: eye (%.2f, %.2f, %.2f) m, vertical field of view %.0f deg, %u px high (%.0f px per "
+      "radian)\n\n",
+      double(o.camera.eye[0]), double(o.camera.eye[1]), double(o.camera.eye[2]),
+      double(o.camera.fov_y_degrees), o.camera.height_px, focal);
+  std::printf(
+      "| knob | build ms (median) | saving | vertices | sprites | RMS mm | p99 mm | max mm | RMS "
+      "px | max px |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
+  std::string rows;
   double base_ms = 0;
   for (size_t k = 0; k < knobs.size(); ++k) {
     std::vector<double>& t = times[k];
     std::nth_element(t.begin(), t.begin() + long(t.size() / 2), t.end());
     const double ms = t[t.size() / 2];
     if (k == 0) base_ms = ms;
-    const double rms = err[k].samples ? std::sqrt(sum2[k] / double(err[k].samples)) : 0;
-    std::printf("| %s | %.3f | %+.0f%% | %u | %.3f | %.3f |\n", knobs[k].name.c_str(), ms,
-                100.0 * (ms - base_ms) / base_ms, geo[k].stats.vertices, rms * 1e3, err[k].max * 1e3);
+    const testing::SurfaceError e = err[k].result();
+    const FrameStats& st = geo[k].stats;
+    if (knobs[k].measure_error)
+      std::printf("| %s | %.3f | %+.0f%% | %u | %u | %.3f | %.3f | %.3f | %.3f | %.2f |\n",
+                  knobs[k].name.c_str(), ms, 100.0 * (ms - base_ms) / base_ms, st.vertices,
+                  st.sprites, e.rms_m * 1e3, e.p99_m * 1e3, e.max_m * 1e3, e.rms_px, e.max_px);
+    else
+      std::printf("| %s | %.3f | %+.0f%% | %u | %u | | | | | |\n", knobs[k].name.c_str(), ms,
+                  100.0 * (ms - base_ms) / base_ms, st.vertices, st.sprites);
+    char row[640];
+    std::snprintf(row, sizeof row,
+                  "%s    {\"group\": \"%s\", \"name\": \"%s\", \"value\": %g, \"build_ms\": %.4f, "
+                  "\"vertices\": %u, "
+                  "\"triangles\": %u, \"sprites\": %u, \"error\": %s",
+                  k ? ",\n" : "", knobs[k].group.c_str(), knobs[k].name.c_str(), knobs[k].value, ms,
+                  st.vertices, st.triangles, st.sprites, knobs[k].measure_error ? "{" : "null");
+    rows += row;
+    if (knobs[k].measure_error) {
+      std::snprintf(row, sizeof row,
+                    "\"rms_mm\": %.4f, \"p99_mm\": %.4f, \"max_mm\": %.4f, \"rms_px\": %.4f, "
+                    "\"p99_px\": %.4f, "
+                    "\"max_px\": %.4f}}",
+                    e.rms_m * 1e3, e.p99_m * 1e3, e.max_m * 1e3, e.rms_px, e.p99_px, e.max_px);
+      rows += row;
+    } else {
+      rows += "}";
+    }
+  }
+  if (!o.json.empty()) {
+    std::ofstream out(o.json + ".tmp", std::ios::trunc);
+    out << "{\n  \"asset\": \"" << o.asset << "\",\n  \"frames\": " << o.frames
+        << ",\n  \"line_spacing_m\": " << base.line_spacing << ",\n  \"camera\": {\"eye\": ["
+        << o.camera.eye[0] << ", " << o.camera.eye[1] << ", " << o.camera.eye[2]
+        << "], \"fov_y_degrees\": " << o.camera.fov_y_degrees
+        << ", \"height_px\": " << o.camera.height_px << "},\n  \"knobs\": [\n"
+        << rows << "\n  ]\n}\n";
+    out.close();
+    if (!out || std::rename((o.json + ".tmp").c_str(), o.json.c_str()) != 0) {
+      std::fprintf(stderr, "lod_error: cannot write %s\n", o.json.c_str());
+      return 1;
+    }
   }
   return 0;
 }
