@@ -155,12 +155,26 @@ Status decode_chunk(std::span<const std::byte> raw, const std::string& where, co
     u = pred + d;
     return true;
   };
+  // A coordinate must decode to a finite value within +-kMaxAssetCoordinate: a huge step
+  // (or origin) would otherwise put float infinities or 1e30-metre points into the frames.
+  const auto coordinate = [&r, &q](int64_t u, double origin, float& dst, const char* field) {
+    const double v = origin + double(u) * q.step;
+    if (!(std::abs(v) <= kMaxAssetCoordinate))
+      return r.fail_at(r.position(), StatusCode::corrupt_data,
+                       std::string("'") + field + "' decodes to " + number_text(v) +
+                           " m (origin + units x quantization step " + number_text(q.step) +
+                           "), beyond +-1e6 m");
+    dst = static_cast<float>(v);
+    return true;
+  };
   for (int axis = 0; axis < 2; ++axis)
     for (AssetFrame& f : out) {
       int64_t u = 0;
       for (Vec2f& p : f.outline) {
-        if (!residual(u, u, axis == 0 ? "outline.x" : "outline.y")) return r.status();
-        (axis == 0 ? p.x : p.y) = from_units(u, axis == 0 ? q.origin_x : q.origin_y, q.step);
+        const char* field = axis == 0 ? "outline.x" : "outline.y";
+        if (!residual(u, u, field) ||
+            !coordinate(u, axis == 0 ? q.origin_x : q.origin_y, axis == 0 ? p.x : p.y, field))
+          return r.status();
       }
     }
   std::vector<uint32_t>& ids = scratch.ids;
@@ -190,9 +204,13 @@ Status decode_chunk(std::span<const std::byte> raw, const std::string& where, co
       for (SplashParticle& s : out[f].splash) {
         const int64_t pred = predict(c, k, k == frame_start[f], value, scratch.ref);
         if (!residual(pred, value[k], kChannelName[c])) return r.status();
-        const double origin = c == 0 ? q.origin_x : c == 1 ? q.origin_y : 0.0;
-        const float v = from_units(value[k], origin, channel_step(c, q));
-        (c == 0 ? s.x : c == 1 ? s.y : c == 2 ? s.density_ratio : s.speed) = v;
+        if (c < 2) {
+          if (!coordinate(value[k], c == 0 ? q.origin_x : q.origin_y, c == 0 ? s.x : s.y,
+                          kChannelName[c]))
+            return r.status();
+        } else {
+          (c == 2 ? s.density_ratio : s.speed) = from_units(value[k], 0.0, channel_step(c, q));
+        }
         ++k;
       }
   }

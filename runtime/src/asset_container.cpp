@@ -23,6 +23,12 @@ std::string kind_name(uint32_t kind) {
   return s;
 }
 
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", v);
+  return buf;
+}
+
 std::vector<std::byte> encode_container(std::span<const SectionBlob> sections) {
   std::vector<std::byte> out;
   ByteWriter w(out);

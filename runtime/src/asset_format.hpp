@@ -56,6 +56,7 @@ inline constexpr uint64_t kMinVertexBytes = 2;
 inline constexpr uint64_t kMinSplashBytes = 5;
 
 std::string kind_name(uint32_t kind);  // "META", or "0x00ab12cd" when not printable
+std::string number_text(double v);     // "%.9g": for numbers in error messages
 
 // --- container -----------------------------------------------------------------------
 

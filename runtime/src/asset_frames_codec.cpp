@@ -17,8 +17,10 @@ namespace {
 
 constexpr uint64_t kIndexHeaderSize = 8 + 4 + 4 + 5 * 8;
 constexpr uint64_t kIndexEntrySize = 4 + 8 + 8 + 8;
-constexpr double kMaxAbsOrigin = 1e30;  // keeps origin + units * step inside float range
-constexpr double kMaxStep = 1e22;
+// A stored coordinate is within +-kMaxAssetCoordinate, so the origin (the smallest one) is
+// too, and a step above it could only encode the origin itself.
+constexpr double kMaxAbsOrigin = kMaxAssetCoordinate;
+constexpr double kMaxStep = kMaxAssetCoordinate;
 
 struct ZstdCCtxFree {
   void operator()(ZSTD_CCtx* c) const { ZSTD_freeCCtx(c); }
@@ -159,9 +161,9 @@ Result<FrameIndex> parse_index(const Section& index, const Section& data, const 
                        std::to_string(kIndexHeaderSize + kIndexEntrySize * info.chunk_count));
   if (!std::isfinite(q.origin_x) || !std::isfinite(q.origin_y) ||
       std::abs(q.origin_x) > kMaxAbsOrigin || std::abs(q.origin_y) > kMaxAbsOrigin)
-    return bad(16, "quantization origin is not a finite number within +-1e30");
+    return bad(16, "quantization origin is not a finite number within +-1e6 m");
   if (!(q.step > 0) || !(q.step <= kMaxStep))
-    return bad(32, "quantization step is not a number in (0, 1e22]");
+    return bad(32, "quantization step (" + number_text(q.step) + ") is not a number in (0, 1e6] m");
   if (!(q.density_step > 0) || !(q.density_step <= 1) || !(q.speed_step > 0) ||
       !(q.speed_step <= 1))
     return bad(40, "density or speed step is not a number in (0, 1]");

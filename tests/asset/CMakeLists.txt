@@ -1,7 +1,7 @@
 # The .bwave asset format: round trip, corruption, atomic writes, the `info` CLI, and a
 # benchmark. The tests reach the format's private header (runtime/src/asset_format.hpp)
 # to build deliberately damaged files.
-add_library(breakwave_synthetic_asset STATIC synthetic_asset.cpp)
+add_library(breakwave_synthetic_asset STATIC synthetic_asset.cpp crafted_assets.cpp)
 target_link_libraries(breakwave_synthetic_asset PUBLIC breakwave::runtime)
 target_include_directories(breakwave_synthetic_asset PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            ${PROJECT_SOURCE_DIR}/runtime/src)
@@ -9,7 +9,7 @@ breakwave_warnings(breakwave_synthetic_asset)
 
 breakwave_test(asset_tests
   SOURCES asset_roundtrip_test.cpp asset_corruption_test.cpp asset_write_test.cpp
-          asset_golden_test.cpp
+          asset_golden_test.cpp asset_validation_test.cpp
   LIBS breakwave_synthetic_asset breakwave::runtime
   LABELS unit TIMEOUT 300)
 

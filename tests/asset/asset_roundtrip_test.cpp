@@ -102,6 +102,7 @@ TEST(AssetRoundTrip, UnsortedAndLargeSplashIdsStillRoundTrip) {
 TEST(AssetRoundTrip, SingleFrameWithNothingInIt) {
   AssetData d = test::make_small_asset();
   d.frames.resize(1);
+  d.meta.loop_end = d.meta.loop_start + 1;
   d.frames[0] = {};
   d.ground_profile.clear();
   d.meta.scene_name.clear();

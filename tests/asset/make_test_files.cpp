@@ -1,10 +1,14 @@
 // Writes the files the `breakwave-bake info` tests read: one valid asset and files that
 // are not one (empty, random bytes, text, a truncated asset; missing.bwave is removed).
+// With --crafted, writes the crafted files of issue 15 instead (crafted_assets.hpp), one
+// NAME.bwave each: the fuzz corpus in tests/fuzz/corpus is these files.
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "breakwave/asset.hpp"
+#include "crafted_assets.hpp"
 #include "synthetic_asset.hpp"
 
 namespace {
@@ -18,14 +22,23 @@ bool write(const std::filesystem::path& p, const void* data, size_t n) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc != 2) {
-    std::fprintf(stderr, "usage: bwave-make-test-files DIR\n");
+  const bool crafted = argc == 3 && std::string(argv[1]) == "--crafted";
+  if (argc != 2 && !crafted) {
+    std::fprintf(stderr, "usage: bwave-make-test-files [--crafted] DIR\n");
     return 2;
   }
   namespace fs = std::filesystem;
-  const fs::path dir = argv[1];
+  const fs::path dir = argv[argc - 1];
   std::error_code ec;
   fs::create_directories(dir, ec);
+  if (crafted) {
+    for (const breakwave::test::CraftedFile& f : breakwave::test::crafted_files())
+      if (!write(dir / (f.name + ".bwave"), f.bytes.data(), f.bytes.size())) {
+        std::fprintf(stderr, "cannot write %s in %s\n", f.name.c_str(), dir.c_str());
+        return 1;
+      }
+    return 0;
+  }
   fs::remove(dir / "missing.bwave", ec);
   breakwave::Result<std::vector<std::byte>> asset =
       breakwave::encode_asset(breakwave::test::make_small_asset());

@@ -105,6 +105,7 @@ TEST(Extremes, NoiseExponentsAndBadNoise) {
 TEST(Extremes, DegenerateOutlines) {
   AssetData d = testing::make_synthetic_asset_data();
   d.frames.resize(12);
+  d.meta.loop_end = d.meta.loop_start + 12;
   d.frames[1].outline = {{3.0f, 0.5f}};                       // one vertex
   d.frames[2].outline.clear();                                  // empty frame
   d.frames[2].splash.clear();

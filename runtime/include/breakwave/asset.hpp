@@ -70,7 +70,7 @@ struct FrameView {
 
 class Asset {
  public:
-  // Validates `data` (finite values, non-empty frames, a sane frame interval) and wraps it.
+  // Validates `data` (validate_asset_data) and wraps it.
   static Result<std::shared_ptr<const Asset>> from_data(AssetData data);
   // Parses and validates a .bwave image. `name` appears in error messages.
   static Result<std::shared_ptr<const Asset>> load_memory(std::span<const std::byte> bytes,
@@ -88,6 +88,9 @@ class Asset {
   // Largest outline / splash count of any frame, for sizing buffers once.
   size_t max_outline_vertices() const { return max_outline_; }
   size_t max_splash_particles() const { return max_splash_; }
+  // Outline vertices / splash particles of all frames together, for bounding create's cost.
+  size_t total_outline_vertices() const { return total_outline_; }
+  size_t total_splash_particles() const { return total_splash_; }
   const AssetData& data() const { return data_; }
 
  private:
@@ -95,10 +98,22 @@ class Asset {
   AssetData data_;
   size_t max_outline_ = 0;
   size_t max_splash_ = 0;
+  size_t total_outline_ = 0;
+  size_t total_splash_ = 0;
 };
 
-// Checks the in-memory form: frames present, a positive frame interval, finite values,
-// loop_start <= loop_end, domain_min <= domain_max. Asset::from_data and the writer use it.
+// No stored coordinate or domain bound may exceed this magnitude [m] (docs/asset-format.md).
+inline constexpr double kMaxAssetCoordinate = 1e6;
+
+// How far outside the domain a stored point may lie [m]: max(1 m, domain width, domain height).
+double asset_point_margin(const AssetMetadata& meta);
+
+// Checks the in-memory form, naming the field at fault: frames present; a positive, finite
+// frame interval; finite, non-negative particle spacing, wavemaker period, wave height, seam
+// errors and frame motion; loop_end - loop_start equal to the number of frames; a finite
+// domain within +-kMaxAssetCoordinate with domain_min <= domain_max; every ground, outline and
+// splash point finite and inside the domain grown by asset_point_margin. Asset::from_data and
+// the writer use it.
 Status validate_asset_data(const AssetData& data);
 
 // Serialises `data` as .bwave version 1. Identical input gives identical bytes.

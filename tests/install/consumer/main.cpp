@@ -9,6 +9,7 @@ int main() {
   breakwave::AssetData data;
   data.meta.frame_interval = 1.0 / 120.0;
   data.frames.resize(2);
+  data.meta.loop_end = 2;  // the stored frames are [loop_start, loop_end) of the recording
   data.frames[0].outline = {{0, 0.2f}, {1, 0.2f}};
   data.frames[1].outline = {{0, 0.21f}, {1, 0.19f}};
   auto asset = breakwave::Asset::from_data(data);
