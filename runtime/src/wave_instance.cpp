@@ -63,6 +63,7 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
   if (F > UINT32_MAX / 2) return Status(StatusCode::invalid_argument, "create: asset has too many frames");
   if (!(meta.frame_interval > 0) || !std::isfinite(meta.frame_interval))
     return Status(StatusCode::invalid_argument, "create: asset frame_interval must be > 0");
+  if (Status s = check_create_budget(*asset, settings); !s.ok()) return s;
   try {
     WaveInstancePtr inst(new WaveInstance());
     Impl& m = *inst->impl_;

@@ -127,13 +127,15 @@ struct WaveInstance::Impl {
 void add_stage_time(BuildPhase phase, double ms, FrameStats& st);
 
 // Foam of one stored frame's outline (asset units) into `foam` (one per vertex, in [0, 1]);
-// `order` is scratch. See FoamSettings.
-void outline_foam(std::span<const Vec2f> outline, std::span<const SplashParticle> splash, const FoamSettings& s,
-                  std::vector<uint32_t>& order, std::span<float> foam);
+// `order` is scratch. See FoamSettings. Returns the work done (items and candidate visits):
+// O((n + m) log(n + m)) for n vertices and m candidates, whatever their layout.
+uint64_t outline_foam(std::span<const Vec2f> outline, std::span<const SplashParticle> splash, const FoamSettings& s,
+                      std::vector<uint32_t>& order, std::span<float> foam);
 
 // Douglas-Peucker: keeps the points of `in` needed to stay within `tolerance`; endpoints kept.
-void decimate_outline(std::span<const Vec2f> in, float tolerance, std::vector<uint8_t>& keep,
-                      std::vector<std::pair<uint32_t, uint32_t>>& stack);
+// Returns the point tests made: O(n log n) at most (see outline_lod.cpp).
+uint64_t decimate_outline(std::span<const Vec2f> in, float tolerance, std::vector<uint8_t>& keep,
+                          std::vector<std::pair<uint32_t, uint32_t>>& stack);
 
 // True when the box [lo, hi] lies wholly outside one plane of the clip volume of `m`.
 bool box_outside_frustum(const std::array<float, 16>& m, const float lo[3], const float hi[3]);

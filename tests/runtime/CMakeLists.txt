@@ -18,6 +18,10 @@ breakwave_test(runtime_foam_test SOURCES foam_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_extremes_test SOURCES extremes_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
+# create's cost on the crafted assets of issue 15; reaches the internal foam and decimation.
+breakwave_test(runtime_create_cost_test SOURCES create_cost_test.cpp
+               LIBS breakwave::runtime breakwave_runtime_synthetic breakwave_synthetic_asset LABELS unit)
+target_include_directories(runtime_create_cost_test PRIVATE ${PROJECT_SOURCE_DIR}/runtime/src)
 
 if(BREAKWAVE_BUILD_BENCHMARKS)
   find_package(benchmark REQUIRED)
@@ -30,3 +34,8 @@ endif()
 add_executable(lod_error lod_error.cpp)
 target_link_libraries(lod_error PRIVATE breakwave::runtime breakwave_runtime_synthetic)
 breakwave_warnings(lod_error)
+
+# bench_create: create's time and peak memory on the crafted assets of issue 15 (a measurement).
+add_executable(bench_create bench_create.cpp)
+target_link_libraries(bench_create PRIVATE breakwave::runtime breakwave_synthetic_asset)
+breakwave_warnings(bench_create)

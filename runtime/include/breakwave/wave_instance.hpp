@@ -19,6 +19,7 @@
 #include "breakwave/asset.hpp"
 #include "breakwave/frame_geometry.hpp"
 #include "breakwave/noise.hpp"
+#include "breakwave/resource_limits.hpp"
 #include "breakwave/spray.hpp"
 #include "breakwave/status.hpp"
 #include "breakwave/tiling.hpp"
@@ -72,6 +73,7 @@ struct WaveSettings {
   FoamSettings foam;
   LodSettings lod;
   TilingWeights tiling_weights = TilingWeights::ekoule;
+  ResourceLimits limits;         // what create may spend on an asset (resource_limits.hpp)
 };
 
 WaveSettings default_wave_settings();
