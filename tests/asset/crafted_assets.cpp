@@ -132,6 +132,7 @@ std::vector<CraftedFile> crafted_files() {
   d.frames[0].outline.assign(1u << 20, Vec2f{0.5f, 0.5f});
   d.frames[0].splash.assign(5u << 19, SplashParticle{7, 0.5f, 0.5f, 0.5f, 1.0f});
   add("huge-counts", d, "");
+  out.back().seed = false;  // decodes to 60 MB: too slow an input for the fuzzers
   return out;
 }
 

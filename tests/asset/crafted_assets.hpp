@@ -32,6 +32,7 @@ struct CraftedFile {
   std::string name;
   std::vector<std::byte> bytes;
   std::string refusal;
+  bool seed = true;  // small enough decoded (< 4 MiB) for the fuzz corpus
 };
 std::vector<CraftedFile> crafted_files();
 

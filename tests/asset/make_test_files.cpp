@@ -1,7 +1,7 @@
 // Writes the files the `breakwave-bake info` tests read: one valid asset and files that
 // are not one (empty, random bytes, text, a truncated asset; missing.bwave is removed).
 // With --crafted, writes the crafted files of issue 15 instead (crafted_assets.hpp), one
-// NAME.bwave each: the fuzz corpus in tests/fuzz/corpus is these files.
+// NAME.bwave each; with --corpus, those of them that seed the fuzzers (tests/fuzz/corpus).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -22,9 +22,10 @@ bool write(const std::filesystem::path& p, const void* data, size_t n) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool crafted = argc == 3 && std::string(argv[1]) == "--crafted";
+  const bool corpus = argc == 3 && std::string(argv[1]) == "--corpus";
+  const bool crafted = corpus || (argc == 3 && std::string(argv[1]) == "--crafted");
   if (argc != 2 && !crafted) {
-    std::fprintf(stderr, "usage: bwave-make-test-files [--crafted] DIR\n");
+    std::fprintf(stderr, "usage: bwave-make-test-files [--crafted | --corpus] DIR\n");
     return 2;
   }
   namespace fs = std::filesystem;
@@ -33,7 +34,8 @@ int main(int argc, char** argv) {
   fs::create_directories(dir, ec);
   if (crafted) {
     for (const breakwave::test::CraftedFile& f : breakwave::test::crafted_files())
-      if (!write(dir / (f.name + ".bwave"), f.bytes.data(), f.bytes.size())) {
+      if ((f.seed || !corpus) &&
+          !write(dir / (f.name + ".bwave"), f.bytes.data(), f.bytes.size())) {
         std::fprintf(stderr, "cannot write %s in %s\n", f.name.c_str(), dir.c_str());
         return 1;
       }

@@ -5,88 +5,23 @@
 //  3. as the decompressed bytes of one frame chunk (after a first byte that picks the frame
 //     count), wrapped in an otherwise valid asset, to reach the chunk decoder past zstd.
 // Any crash, sanitizer report or leak is a finding; error returns are expected.
-#include <zstd.h>
-
 #include <cstdint>
 #include <vector>
 
-#include "asset_bytes.hpp"
-#include "asset_format.hpp"
 #include "breakwave/asset.hpp"
-
-namespace {
-
-namespace af = breakwave::asset_format;
-
-uint64_t get_le(const std::vector<std::byte>& b, size_t at, int n) {
-  uint64_t v = 0;
-  for (int i = 0; i < n; ++i) v |= uint64_t(std::to_integer<uint8_t>(b[at + i])) << (8 * i);
-  return v;
-}
-void put_le(std::vector<std::byte>& b, size_t at, uint64_t v, int n) {
-  for (int i = 0; i < n; ++i) b[at + i] = std::byte(uint8_t(v >> (8 * i)));
-}
-
-void repair(std::vector<std::byte>& f) {
-  if (f.size() < af::kHeaderSize) return;
-  put_le(f, 24, f.size(), 8);
-  const uint64_t header = get_le(f, 16, 4), count = get_le(f, 20, 4);
-  if (header < af::kHeaderSize || header > af::kMaxHeaderSize || count > af::kMaxSections) return;
-  const uint64_t table_end = header + count * af::kSectionEntrySize;
-  if (table_end > f.size()) return;
-  for (uint64_t e = header; e < table_end; e += af::kSectionEntrySize) {
-    const uint64_t off = get_le(f, e + 8, 8), size = get_le(f, e + 16, 8);
-    if (off <= f.size() && size <= f.size() - off)
-      put_le(f, e + 24, af::crc32(std::span(f).subspan(off, size)), 4);
-  }
-  uint32_t crc = af::crc32(std::span(f).subspan(0, af::kHeaderChecksumAt));
-  crc = af::crc32(std::span(f).subspan(af::kHeaderSize, table_end - af::kHeaderSize), crc);
-  put_le(f, af::kHeaderChecksumAt, crc, 4);
-}
-
-std::vector<std::byte> wrap_chunk(const uint8_t* payload, size_t size, uint32_t frames) {
-  breakwave::AssetMetadata meta;
-  meta.particle_spacing = 0.01;
-  meta.frame_interval = 1.0 / 30;
-  std::vector<std::byte> z(ZSTD_compressBound(size));
-  const size_t zn = ZSTD_compress(z.data(), z.size(), payload, size, 1);
-  if (ZSTD_isError(zn)) return {};
-  z.resize(zn);
-  std::vector<std::byte> index;
-  af::ByteWriter w(index);
-  w.u64(frames);
-  w.u32(af::kFramesPerChunk);
-  w.u32(1);
-  w.f64(-1.0);
-  w.f64(-2.0);
-  w.f64(0.001);
-  w.f64(af::kDensityStep);
-  w.f64(af::kSpeedStep);
-  w.u32(frames);
-  w.u64(0);
-  w.u64(zn);
-  w.u64(size);
-  const af::SectionBlob sections[] = {
-      {af::kKindMetadata, af::kSectionRequired, af::encode_metadata(meta)},
-      {af::kKindGround, af::kSectionRequired, af::encode_ground({})},
-      {af::kKindFrameIndex, af::kSectionRequired, index},
-      {af::kKindFrameData, af::kSectionRequired, z},
-  };
-  return af::encode_container(sections);
-}
-
-}  // namespace
+#include "fuzz_inputs.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto* bytes = reinterpret_cast<const std::byte*>(data);
   (void)breakwave::Asset::load_memory({bytes, size}, "fuzz");
   (void)breakwave::describe_asset_file({bytes, size}, "fuzz");
   std::vector<std::byte> fixed(bytes, bytes + size);
-  repair(fixed);
+  breakwave::fuzz::repair(fixed);
   (void)breakwave::Asset::load_memory(fixed, "fuzz-repaired");
   (void)breakwave::describe_asset_file(fixed, "fuzz-repaired");
   if (size >= 1) {
-    const std::vector<std::byte> wrapped = wrap_chunk(data + 1, size - 1, 1 + data[0] % 32);
+    const std::vector<std::byte> wrapped =
+        breakwave::fuzz::wrap_chunk(data + 1, size - 1, 1 + data[0] % 32);
     if (!wrapped.empty()) (void)breakwave::Asset::load_memory(wrapped, "fuzz-chunk");
   }
   return 0;
