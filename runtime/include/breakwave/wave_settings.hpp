@@ -5,6 +5,8 @@
 #include <array>
 #include <cstdint>
 
+#include "breakwave/resource_limits.hpp"
+
 namespace breakwave {
 
 struct NoiseSettings {
@@ -76,6 +78,7 @@ struct WaveSettings {
   FoamSettings foam;
   LodSettings lod;
   TilingWeights tiling_weights = TilingWeights::ekoule;
+  ResourceLimits limits;  // what create may spend on an asset (resource_limits.hpp)
 };
 
 WaveSettings default_wave_settings();
