@@ -9,6 +9,7 @@
 
 #include "breakwave/wave_instance.hpp"
 #include "line_sampler.hpp"
+#include "spray.hpp"
 
 namespace breakwave {
 
