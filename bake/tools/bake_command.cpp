@@ -32,6 +32,7 @@ struct BakeOptions {
   std::vector<std::string> overrides;
   double min_periods = 2, max_periods = 4;
   int threads = 0;
+  uint32_t seam_blend = bake::BakeSettings{}.seam_blend_frames;
   bool quiet = false;
 };
 
@@ -99,10 +100,11 @@ void print_summary(const bake::BakeReport& r, const AssetData& asset, size_t ass
   std::printf("loop segment: frames %u .. %u of %zu recorded (%.0f frames, %.3f s = %.2f periods), phase error %.3f rad\n",
               m.loop_start, m.loop_end, r.frames_recorded, frames, frames * m.frame_interval,
               m.wavemaker_period > 0 ? frames * m.frame_interval / m.wavemaker_period : 0.0, r.loop.phase_error);
-  std::printf("seam error: max %.4f m (%.1f%% of H = %.3f m), RMS %.4f m (%.1f%%); frame-to-frame motion: "
-              "RMS %.4f m, max %.4f m\n",
+  std::printf("seam error: max %.4f m (%.1f%% of H = %.3f m), RMS %.4f m (%.1f%%) after a %u-frame seam blend "
+              "(D(sa, sb) before it: max %.4f m, RMS %.4f m); frame-to-frame motion: RMS %.4f m, max %.4f m\n",
               m.seam_error_max, 100 * m.seam_error_max / h, m.wave_height, m.seam_error_rms, 100 * m.seam_error_rms / h,
-              r.loop.frame_motion_rms, r.loop.frame_motion_max);
+              r.seam.frames, r.loop.seam_error_max, r.loop.seam_error_rms, r.loop.frame_motion_rms,
+              r.loop.frame_motion_max);
   if (r.overturn.overturns())
     std::printf("overturning in %zu of %zu recorded frames; tallest air pocket %.3f m under a lip at x = %.3f m, "
                 "y = %.3f m (recorded frame %zu)\n",
@@ -136,6 +138,7 @@ int run_bake_command(const BakeOptions& o) {
   settings.outline.splat = o.outline == "bilinear" ? bake::OutlineSplat::bilinear : bake::OutlineSplat::quadratic;
   settings.loop.min_periods = o.min_periods;
   settings.loop.max_periods = o.max_periods;
+  settings.seam_blend_frames = o.seam_blend;
 
   g_interrupted.store(false);
   struct sigaction action = {};
@@ -173,6 +176,9 @@ void add_bake_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--min-periods", opts->min_periods, "Shortest loop segment, in wave periods")->check(CLI::PositiveNumber);
   cmd->add_option("--max-periods", opts->max_periods, "Longest loop segment, in wave periods (0: no limit)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--seam-blend", opts->seam_blend,
+                  "Stored frames crossfaded into the frames before the loop's start, so the wrap does not jump "
+                  "(0: none; at most the frames recorded before the loop)");
   cmd->add_option("--outline", opts->outline,
                   "Outline border: grid (the paper's, on grid points), bilinear or quadratic (sub-cell refined)")
       ->check(CLI::IsMember({"grid", "bilinear", "quadratic"}));

@@ -25,20 +25,9 @@ struct Profiles {
   const float* low_of(size_t f) const { return low.data() + f * samples; }
 };
 
-struct PairDistance {
-  double mean_square = 0;  // the D^2 of the header
-  double max_abs = 0;
-};
-
-PairDistance distance(const Profiles& p, size_t a, size_t b, double w) {
-  const float *ta = p.top_of(a), *tb = p.top_of(b), *la = p.low_of(a), *lb = p.low_of(b);
-  double sum = 0, worst = 0;
-  for (size_t i = 0; i < p.samples; ++i) {
-    const double dt = ta[i] - tb[i], dl = la[i] - lb[i];
-    sum += dt * dt + w * dl * dl;
-    worst = std::max({worst, std::abs(dt), std::abs(dl)});
-  }
-  return {sum / (static_cast<double>(p.samples) * (1 + w)), worst};
+ProfileDistance distance(const Profiles& p, size_t a, size_t b, double w) {
+  const size_t n = p.samples;
+  return profile_distance({p.top_of(a), n}, {p.low_of(a), n}, {p.top_of(b), n}, {p.low_of(b), n}, w);
 }
 
 // D^2 only, giving up once it exceeds `bound` (most pairs are far from the best one).
@@ -77,17 +66,11 @@ Status validate(std::span<const RecordedFrame> frames, double frame_interval, co
 }
 
 Profiles sample_all(std::span<const RecordedFrame> frames, int samples) {
-  float x_lo = INFINITY, x_hi = -INFINITY;
-  for (const RecordedFrame& f : frames)
-    for (const Vec2f& p : f.outline) {
-      x_lo = std::min(x_lo, p.x);
-      x_hi = std::max(x_hi, p.x);
-    }
   Profiles p;
   p.samples = static_cast<size_t>(samples);
   p.top.resize(frames.size() * p.samples);
   p.low.resize(frames.size() * p.samples);
-  const ProfileSampling sampling{x_lo, std::max(x_hi - x_lo, 1e-6f) / static_cast<float>(samples - 1)};
+  const ProfileSampling sampling = loop_sampling(frames, samples);
   for (size_t f = 0; f < frames.size(); ++f)
     sample_profile(frames[f].outline, sampling, {p.top.data() + f * p.samples, p.samples},
                    {p.low.data() + f * p.samples, p.samples});
@@ -95,6 +78,16 @@ Profiles sample_all(std::span<const RecordedFrame> frames, int samples) {
 }
 
 }  // namespace
+
+ProfileSampling loop_sampling(std::span<const RecordedFrame> frames, int samples) {
+  float x_lo = INFINITY, x_hi = -INFINITY;
+  for (const RecordedFrame& f : frames)
+    for (const Vec2f& p : f.outline) {
+      x_lo = std::min(x_lo, p.x);
+      x_hi = std::max(x_hi, p.x);
+    }
+  return {x_lo, std::max(x_hi - x_lo, 1e-6f) / static_cast<float>(samples - 1)};
+}
 
 Result<LoopResult> find_loop(std::span<const RecordedFrame> frames, double frame_interval,
                              const LoopSettings& settings) {
@@ -141,12 +134,12 @@ Result<LoopResult> find_loop(std::span<const RecordedFrame> frames, double frame
                " frames apart has wavemaker phases within phase_tolerance = " +
                std::to_string(settings.phase_tolerance) + " rad");
 
-  const PairDistance seam = distance(profiles, best.start, best.end, w);
+  const ProfileDistance seam = distance(profiles, best.start, best.end, w);
   best.seam_error_rms = std::sqrt(seam.mean_square);
   best.seam_error_max = seam.max_abs;
   std::vector<double> motion_rms, motion_max;
   for (size_t f = best.start; f < best.end; ++f) {
-    const PairDistance d = distance(profiles, f, f + 1, w);
+    const ProfileDistance d = distance(profiles, f, f + 1, w);
     motion_rms.push_back(std::sqrt(d.mean_square));
     motion_max.push_back(d.max_abs);
   }

@@ -15,6 +15,7 @@
 #include "breakwave/bake/pipeline/outline.hpp"
 #include "breakwave/bake/pipeline/overturn.hpp"
 #include "breakwave/bake/pipeline/recording.hpp"
+#include "breakwave/bake/pipeline/seam_blend.hpp"
 #include "breakwave/bake/scene.hpp"
 #include "breakwave/status.hpp"
 
@@ -39,7 +40,11 @@ struct BakeSettings {
   LoopSettings loop;
   OutlineSettings outline;
   float splash_max_density_ratio = 0.8f;
-  std::string bake_settings;  // stored in the asset's metadata (load_baked_scene fills it)
+  // Stored frames crossfaded into the run-up to the loop's start (seam_blend.hpp); 0: none.
+  uint32_t seam_blend_frames = 24;
+  // Stored in the asset's metadata (load_baked_scene fills it); the bake appends a comment
+  // line with the seam blend asked for and used.
+  std::string bake_settings;
 };
 
 enum class BakePhase : uint8_t { spin_up, record, loop, build };
@@ -75,7 +80,8 @@ struct BakeReport {
   size_t frames_overturning = 0;
   size_t overturn_frame = 0;
   Overturn overturn;
-  LoopResult loop;
+  LoopResult loop;       // loop.seam_error_*: D(sa, sb), before the seam blend
+  SeamBlendResult seam;  // the blend and the seam error after it (what the metadata holds)
   BakeTimings timings;
 };
 

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <span>
 
+#include "breakwave/bake/pipeline/outline_profile.hpp"
 #include "breakwave/bake/pipeline/recording.hpp"
 #include "breakwave/status.hpp"
 
@@ -46,5 +47,9 @@ struct LoopResult {
 // outlines, or no pair meets the length and phase conditions (the message says why).
 Result<LoopResult> find_loop(std::span<const RecordedFrame> frames, double frame_interval,
                              const LoopSettings& settings);
+
+// The x samples find_loop compares outlines at: `samples` (>= 2) over the x extent of all
+// the frames' outlines.
+ProfileSampling loop_sampling(std::span<const RecordedFrame> frames, int samples);
 
 }  // namespace breakwave::bake

@@ -22,4 +22,14 @@ struct ProfileSampling {
 void sample_profile(std::span<const Vec2f> outline, ProfileSampling sampling, std::span<float> top,
                     std::span<float> low);
 
+// How far apart two sampled outlines are (all four spans of one size): mean_square is
+// mean_i [(top_a - top_b)^2 + w (low_a - low_b)^2] / (1 + w), the D^2 of loop_finder.hpp;
+// max_abs the largest |top| or |low| difference.
+struct ProfileDistance {
+  double mean_square = 0;
+  double max_abs = 0;
+};
+ProfileDistance profile_distance(std::span<const float> top_a, std::span<const float> low_a,
+                                 std::span<const float> top_b, std::span<const float> low_b, double w);
+
 }  // namespace breakwave::bake
