@@ -100,10 +100,13 @@ void print_summary(const bake::BakeReport& r, const AssetData& asset, size_t ass
   std::printf("loop segment: frames %u .. %u of %zu recorded (%.0f frames, %.3f s = %.2f periods), phase error %.3f rad\n",
               m.loop_start, m.loop_end, r.frames_recorded, frames, frames * m.frame_interval,
               m.wavemaker_period > 0 ? frames * m.frame_interval / m.wavemaker_period : 0.0, r.loop.phase_error);
-  std::printf("seam error: max %.4f m (%.1f%% of H = %.3f m), RMS %.4f m (%.1f%%) after a %u-frame seam blend "
-              "(D(sa, sb) before it: max %.4f m, RMS %.4f m); frame-to-frame motion: RMS %.4f m, max %.4f m\n",
-              m.seam_error_max, 100 * m.seam_error_max / h, m.wave_height, m.seam_error_rms, 100 * m.seam_error_rms / h,
-              r.seam.frames, r.loop.seam_error_max, r.loop.seam_error_rms, r.loop.frame_motion_rms,
+  std::printf("seam error: max %.4f m (%.1f%% of H = %.3f m), RMS %.4f m (%.1f%%) after a %u-frame "
+              "seam blend",
+              m.seam_error_max, 100 * m.seam_error_max / h, m.wave_height, m.seam_error_rms,
+              100 * m.seam_error_rms / h, r.seam.frames);
+  std::printf(" (D(sa, sb) before it: max %.4f m, RMS %.4f m); frame-to-frame motion: RMS %.4f m, "
+              "max %.4f m\n",
+              r.loop.seam_error_max, r.loop.seam_error_rms, r.loop.frame_motion_rms,
               r.loop.frame_motion_max);
   if (r.overturn.overturns())
     std::printf("overturning in %zu of %zu recorded frames; tallest air pocket %.3f m under a lip at x = %.3f m, "
@@ -176,9 +179,10 @@ void add_bake_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--min-periods", opts->min_periods, "Shortest loop segment, in wave periods")->check(CLI::PositiveNumber);
   cmd->add_option("--max-periods", opts->max_periods, "Longest loop segment, in wave periods (0: no limit)")
       ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--seam-blend", opts->seam_blend,
-                  "Stored frames crossfaded into the frames before the loop's start, so the wrap does not jump "
-                  "(0: none; at most the frames recorded before the loop)");
+  cmd->add_option(
+      "--seam-blend", opts->seam_blend,
+      "Stored frames crossfaded into the frames before the loop's start, so the wrap does not jump "
+      "(0: none; at most the frames recorded before the loop)");
   cmd->add_option("--outline", opts->outline,
                   "Outline border: grid (the paper's, on grid points), bilinear or quadratic (sub-cell refined)")
       ->check(CLI::IsMember({"grid", "bilinear", "quadratic"}));

@@ -7,10 +7,10 @@ breakwave_test(test_bake_job
   LIBS breakwave::bake
   LABELS unit)
 
-# The default beach as shipped (about a minute of CPU): overturning and splash candidates.
+# The default beach as shipped (about a minute of CPU): overturning, splash candidates, the seam.
 breakwave_test(test_beach_validation
   SOURCES beach_validation_test.cpp
-  LIBS breakwave::bake
+  LIBS breakwave::bake breakwave_seam_jump
   LABELS validation)
 
 if(TARGET breakwave-bake)
@@ -21,3 +21,10 @@ if(TARGET breakwave-bake)
   target_compile_definitions(test_bake_cli PRIVATE BREAKWAVE_BAKE_TOOL="$<TARGET_FILE:breakwave-bake>")
   add_dependencies(test_bake_cli breakwave-bake)
 endif()
+
+# seam_report: the loop seam of the beach and the wharf before and after the seam blend, on the
+# stored outlines and the runtime's output surface (a measurement, not a test).
+add_executable(seam_report seam_report.cpp)
+target_link_libraries(seam_report PRIVATE breakwave::bake breakwave_seam_jump)
+target_compile_definitions(seam_report PRIVATE BREAKWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+breakwave_warnings(seam_report)

@@ -1,6 +1,7 @@
 // The bake job on a tiny scene: determinism, file round trip, cancellation, bad keys.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <string>
@@ -104,6 +105,38 @@ TEST(BakeJob, WriteAndLoadRoundTrip) {
       ASSERT_NEAR(back.frames[i].outline[k].y, data.frames[i].outline[k].y, 1.001 * 0.04 / 256) << "frame " << i;
   }
   std::filesystem::remove(path);
+}
+
+// The seam blend is part of the bake: the metadata's seam error is the blended one, below the
+// loop finder's D(sa, sb), and bake_settings says what was asked for and what was blended.
+TEST(BakeJob, BlendsTheSeamAndRecordsIt) {
+  BakeSettings settings = tiny_settings();
+  settings.seam_blend_frames = 8;
+  auto scene = load_baked_scene(kTiny, Preset::standard, {}, &settings.bake_settings);
+  ASSERT_TRUE(scene.ok()) << scene.status().message();
+  auto blended = run_bake(scene.value(), settings);
+  settings.seam_blend_frames = 0;
+  auto plain = run_bake(scene.value(), settings);
+  ASSERT_TRUE(blended.ok() && plain.ok());
+  const BakeReport& r = blended.value().report;
+  const AssetMetadata& m = blended.value().asset.meta;
+  EXPECT_EQ(r.seam.frames, std::min<uint32_t>(8, r.loop.start));
+  ASSERT_GT(r.seam.frames, 0u);
+  const std::string note =
+      "# --seam-blend 8 (" + std::to_string(r.seam.frames) + " frames blended)\n";
+  ASSERT_GE(m.bake_settings.size(), note.size());
+  EXPECT_EQ(m.bake_settings.substr(m.bake_settings.size() - note.size()), note);
+  EXPECT_DOUBLE_EQ(m.seam_error_rms, r.seam.seam_error_rms);
+  EXPECT_LT(m.seam_error_rms, r.loop.seam_error_rms);
+  // Without the blend the metadata holds D(sa, sb) and the frames are the recording's.
+  const BakeOutput& p = plain.value();
+  EXPECT_DOUBLE_EQ(p.asset.meta.seam_error_rms, p.report.loop.seam_error_rms);
+  for (size_t f = 0; f < p.asset.frames.size(); ++f)
+    ASSERT_EQ(p.asset.frames[f].outline, p.recording.frames[p.report.loop.start + f].outline) << f;
+  const size_t F = p.asset.frames.size();
+  EXPECT_EQ(blended.value().asset.frames[F - r.seam.frames - 1],
+            p.asset.frames[F - r.seam.frames - 1]);
+  EXPECT_NE(blended.value().asset.frames[F - 1], p.asset.frames[F - 1]);
 }
 
 TEST(BakeJob, CancelStopsWithInterrupted) {

@@ -1,6 +1,6 @@
 // The default beach, baked as shipped (no lid over the tank): its waves overturn on the slope
 // near the break point and nowhere over the flat bed, and its splash candidates are spray,
-// not the surface row.
+// not the surface row, and its loop does not jump at the wrap.
 // About half a minute of CPU (11,000 solver steps).
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include <string>
 
 #include "breakwave/bake/bake_job.hpp"
+#include "seam_jump.hpp"
 
 namespace breakwave::bake {
 namespace {
@@ -66,6 +67,16 @@ void survey_overturning(const Scene& s, const Recording& rec) {
   EXPECT_GT(tallest.lip, depth);  // the lip is a crest above the still water
 }
 
+// The wrap of the loop on the runtime's output surface (seam_jump.hpp), for `data`.
+testing::SeamJump wrap_jump(AssetData data, const testing::SeamJumpSettings& settings) {
+  auto asset = Asset::from_data(std::move(data));
+  EXPECT_TRUE(asset.ok()) << asset.status().message();
+  if (!asset.ok()) return {};
+  auto jump = testing::measure_seam_jump(asset.value(), settings);
+  EXPECT_TRUE(jump.ok()) << jump.status().message();
+  return jump.ok() ? jump.value() : testing::SeamJump{};
+}
+
 // One test for all the checks: ctest runs each test in its own process, each would bake anew.
 TEST(BeachValidation, OverturnsOnTheSlopeNeverOverTheFlatBedAndSplashIsSpray) {
   BakeSettings settings;
@@ -86,6 +97,31 @@ TEST(BeachValidation, OverturnsOnTheSlopeNeverOverTheFlatBedAndSplashIsSpray) {
   std::printf("splash candidates %.1f per frame; surface row about %.0f particles\n", candidates,
               surface_row);
   EXPECT_LT(candidates, 0.25 * surface_row);
+
+  // The seam blend: a line's step at the wrap of the output surface is at most twice its mean
+  // step, both with all lines in phase (2 lines) and at the default fBm pace (8 lines). Without
+  // the blend (the stored outlines put back as recorded) it measured RMS 1.47x / max 1.77x in
+  // phase and 2.67x / 3.84x at the default pace (seam_report prints these).
+  const BakeOutput& out = baked.value();
+  ASSERT_GT(out.report.seam.frames, 0u);
+  AssetData plain = out.asset;
+  for (size_t f = 0; f < plain.frames.size(); ++f)
+    plain.frames[f].outline = rec.frames[out.report.loop.start + f].outline;
+  for (const bool in_phase : {true, false}) {
+    testing::SeamJumpSettings js;
+    js.in_phase = in_phase;
+    js.lines = in_phase ? 2 : 8;
+    const testing::SeamJump before = wrap_jump(plain, js), after = wrap_jump(out.asset, js);
+    std::printf(
+        "%s: step at the wrap / mean step on the output surface: RMS %.2f -> %.2f, max %.2f -> "
+        "%.2f after a %u-frame seam blend\n",
+        in_phase ? "2 lines in phase" : "8 lines, default pace", before.ratio_rms(),
+        after.ratio_rms(), before.ratio_max(), after.ratio_max(), out.report.seam.frames);
+    EXPECT_LE(after.ratio_rms(), 2.0);
+    EXPECT_LE(after.ratio_max(), 2.0);
+    EXPECT_LT(after.ratio_rms(), before.ratio_rms());
+    EXPECT_LT(after.ratio_max(), before.ratio_max());
+  }
 }
 
 }  // namespace

@@ -18,7 +18,7 @@ namespace {
 constexpr double kInterval = 1.0 / 120;
 constexpr uint32_t kStart = 60, kLength = 114;  // 0.95 periods of 120 frames: the loop jumps
 
-// A wave train of period 1 s travelling along a 3 m flume, an outline vertex every 1 cm, and
+// A wave train of period 1 s travelling along a 3 m flume, an outline vertex every 2 cm, and
 // one splash candidate a frame. The loop <60, 174> ends 0.05 periods out of phase with its
 // start: a seam jump of about 6 frames' motion.
 Recording jumping_recording() {
@@ -30,8 +30,8 @@ Recording jumping_recording() {
     RecordedFrame frame;
     frame.time = t;
     frame.wavemaker_phase = omega * t;
-    for (int i = 0; i <= 300; ++i) {
-      const double x = 0.01 * i;
+    for (int i = 0; i <= 150; ++i) {
+      const double x = 0.02 * i;
       frame.outline.push_back({float(x), float(0.3 + 0.05 * std::sin(k * x - omega * t))});
     }
     frame.splash.push_back({f, 1.0f, 0.4f, 0.5f, 1.0f});
@@ -65,11 +65,11 @@ AssetData blended(const Recording& rec, const LoopResult& loop, uint32_t frames,
   return data;
 }
 
-testing::SeamJump jump_of(AssetData data) {
+testing::SeamJump jump_of(AssetData data, const testing::SeamJumpSettings& settings) {
   auto asset = Asset::from_data(std::move(data));
   EXPECT_TRUE(asset.ok()) << asset.status().message();
   if (!asset.ok()) return {};
-  auto jump = testing::measure_seam_jump(asset.value());
+  auto jump = testing::measure_seam_jump(asset.value(), settings);
   EXPECT_TRUE(jump.ok()) << jump.status().message();
   return jump.ok() ? jump.value() : testing::SeamJump{};
 }
@@ -94,21 +94,29 @@ TEST(ArcLength, ResamplesAPolylineAtEqualArcLength) {
 }
 
 // The bar: on the output surface, a line's step at the wrap is at most twice its mean
-// step. Without the blend this loop's wrap is ~4x (the beach's: up to 7.8x on the outlines).
+// step (per stored frame moved). Without the blend this loop's wrap is about 4x in phase.
 TEST(SeamBlend, WrapOnTheRuntimeSurfaceIsWithinTwiceTheMeanStep) {
   const Recording rec = jumping_recording();
-  const testing::SeamJump before = jump_of(blended(rec, jumping_loop(), 0));
-  const testing::SeamJump after = jump_of(blended(rec, jumping_loop(), 24));
-  std::printf(
-      "per-frame step of a line at the wrap / mean step: RMS %.2f -> %.2f, max %.2f -> %.2f "
-      "(%llu wraps, %llu steps)\n",
-      before.ratio_rms(), after.ratio_rms(), before.ratio_max(), after.ratio_max(),
-      static_cast<unsigned long long>(after.wraps), static_cast<unsigned long long>(after.steps));
-  EXPECT_GE(after.wraps, 4u);          // 2 lines, 3 loops
-  EXPECT_GT(before.ratio_rms(), 2.0);  // the measure sees the pop
-  EXPECT_GT(before.ratio_max(), 2.0);
-  EXPECT_LE(after.ratio_rms(), 2.0);
-  EXPECT_LE(after.ratio_max(), 2.0);
+  testing::SeamJumpSettings in_phase, arc_length, paced;
+  arc_length.match = testing::SeamMatch::arc_length;
+  paced.in_phase = false;  // the default fBm pace: lines wrap at their own builds
+  paced.lines = 8;
+  for (const auto* js : {&in_phase, &arc_length, &paced}) {
+    const testing::SeamJump before = jump_of(blended(rec, jumping_loop(), 0), *js);
+    const testing::SeamJump after = jump_of(blended(rec, jumping_loop(), 24), *js);
+    std::printf(
+        "%u lines, %s, %s: step of a line at the wrap / mean step: RMS %.2f -> %.2f, max "
+        "%.2f -> %.2f (%llu wraps, %llu steps)\n",
+        js->lines, js->in_phase ? "in phase" : "default pace",
+        js->match == testing::SeamMatch::nearest ? "nearest" : "arc length", before.ratio_rms(),
+        after.ratio_rms(), before.ratio_max(), after.ratio_max(),
+        static_cast<unsigned long long>(after.wraps), static_cast<unsigned long long>(after.steps));
+    EXPECT_GE(after.wraps, 2u * js->lines);  // 3 loops
+    EXPECT_GT(before.ratio_rms(), 2.0);      // the measure sees the pop
+    EXPECT_GT(before.ratio_max(), 2.0);
+    EXPECT_LE(after.ratio_rms(), 2.0);
+    EXPECT_LE(after.ratio_max(), 2.0);
+  }
 }
 
 // Frames before the blend window and all splash candidates stay as recorded; inside it the

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -10,6 +11,40 @@
 #include "breakwave/wave_instance.hpp"
 
 namespace breakwave::testing {
+
+namespace {
+
+// Sum of squares and max of the point-to-point distances of two equally long lists.
+void pointwise(std::span<const Vec2f> a, std::span<const Vec2f> b, double& sum, double& worst,
+               size_t& count) {
+  for (size_t m = 0; m < a.size(); ++m) {
+    const double d = std::hypot(double(a[m].x - b[m].x), double(a[m].y - b[m].y));
+    sum += d * d;
+    worst = std::max(worst, d);
+  }
+  count += a.size();
+}
+
+// The same for every point of `a` and the nearest point on the polyline `b`.
+void to_polyline(std::span<const Vec2f> a, std::span<const Vec2f> b, double& sum, double& worst,
+                 size_t& count) {
+  for (const Vec2f& p : a) {
+    double best = INFINITY;
+    for (size_t k = 0; k + 1 < b.size() || k == 0; ++k) {
+      const Vec2f q = b[k], r = k + 1 < b.size() ? b[k + 1] : b[k];
+      const double ex = r.x - q.x, ey = r.y - q.y, e2 = ex * ex + ey * ey;
+      const double t =
+          e2 > 0 ? std::clamp(((p.x - q.x) * ex + (p.y - q.y) * ey) / e2, 0.0, 1.0) : 0.0;
+      const double dx = p.x - (q.x + t * ex), dy = p.y - (q.y + t * ey);
+      best = std::min(best, dx * dx + dy * dy);
+    }
+    sum += best;
+    worst = std::max(worst, std::sqrt(best));
+  }
+  count += a.size();
+}
+
+}  // namespace
 
 Result<SeamJump> measure_seam_jump(std::shared_ptr<const Asset> asset,
                                    const SeamJumpSettings& settings) {
@@ -29,31 +64,34 @@ Result<SeamJump> measure_seam_jump(std::shared_ptr<const Asset> asset,
   View view;
   view.cull = false;
   FrameGeometry geometry;
-  std::vector<std::vector<Vec2f>> line(ws.lines), before(ws.lines), now(ws.lines);
+  std::vector<std::vector<Vec2f>> now(ws.lines), before(ws.lines);
+  std::vector<Vec2f> resampled_now, resampled_before;
   std::vector<uint32_t> frame_before(ws.lines);
   SeamJump out;
   for (uint64_t t = 0; t <= ticks; ++t) {
     if (t > 0)
       if (Status s = wave.advance(1.0 / ws.tick_hz); !s.ok()) return s;
     if (Status s = wave.build(view, geometry); !s.ok()) return s;
-    for (auto& l : line) l.clear();
-    for (const SurfaceVertex& v : geometry.vertices) {
+    for (auto& l : now) l.clear();
+    for (const SurfaceVertex& v : geometry.vertices) {  // line k lies at z = k z_step
       const long k = std::lround(v.pz / z_step);
-      if (k >= 0 && k < long(ws.lines)) line[size_t(k)].push_back({v.px, v.py});
+      if (k >= 0 && k < long(ws.lines)) now[size_t(k)].push_back({v.px, v.py});
     }
     for (uint32_t k = 0; k < ws.lines; ++k) {
-      bake::resample_by_arc_length(line[k], settings.samples, now[k]);
       const uint32_t frame = wave.line_frame(k);
       const uint32_t moved = (frame + F - frame_before[k]) % F;
-      if (t > 0 && moved > 0 && !now[k].empty() && now[k].size() == before[k].size()) {
+      if (t > 0 && moved > 0 && !now[k].empty() && !before[k].empty()) {
         double sum = 0, worst = 0;
-        for (size_t m = 0; m < now[k].size(); ++m) {
-          const double d = std::hypot(double(now[k][m].x - before[k][m].x),
-                                      double(now[k][m].y - before[k][m].y));
-          sum += d * d;
-          worst = std::max(worst, d);
+        size_t count = 0;
+        if (settings.match == SeamMatch::nearest) {
+          to_polyline(now[k], before[k], sum, worst, count);
+          to_polyline(before[k], now[k], sum, worst, count);
+        } else {
+          bake::resample_by_arc_length(now[k], settings.samples, resampled_now);
+          bake::resample_by_arc_length(before[k], settings.samples, resampled_before);
+          pointwise(resampled_now, resampled_before, sum, worst, count);
         }
-        const double rms = std::sqrt(sum / double(now[k].size())) / moved, max = worst / moved;
+        const double rms = std::sqrt(sum / double(count)) / moved, max = worst / moved;
         if (frame < frame_before[k]) {
           ++out.wraps;
           out.wrap_rms = std::max(out.wrap_rms, rms);
@@ -62,6 +100,8 @@ Result<SeamJump> measure_seam_jump(std::shared_ptr<const Asset> asset,
           ++out.steps;
           out.step_rms += rms;
           out.step_max += max;
+          out.worst_step_rms = std::max(out.worst_step_rms, rms);
+          out.worst_step_max = std::max(out.worst_step_max, max);
         }
       }
       std::swap(now[k], before[k]);

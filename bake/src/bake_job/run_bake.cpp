@@ -137,13 +137,16 @@ Result<BakeOutput> run_bake(const Scene& scene, const BakeSettings& settings,
   auto asset = build_asset(recorder.recording(), report.loop, ground, std::move(meta));
   if (!asset.ok()) return asset.status();
   out.asset = std::move(asset.value());
-  auto seam = blend_seam(recorder.recording(), report.loop, loop, settings.seam_blend_frames, out.asset);
+  auto seam =
+      blend_seam(recorder.recording(), report.loop, loop, settings.seam_blend_frames, out.asset);
   if (!seam.ok()) return seam.status();
   report.seam = seam.value();
   // What was asked for and what the recording allowed (frames before the loop's start).
-  out.asset.meta.bake_settings = settings.bake_settings + "# --seam-blend " + std::to_string(settings.seam_blend_frames) +
-                                 " (" + std::to_string(report.seam.frames) + " frames blended)\n";
-  if (Status s = validate_asset_data(out.asset); !s.ok()) return Status(StatusCode::internal, "seam blend: " + s.message());
+  out.asset.meta.bake_settings = settings.bake_settings + "# --seam-blend " +
+                                 std::to_string(settings.seam_blend_frames) + " (" +
+                                 std::to_string(report.seam.frames) + " frames blended)\n";
+  if (Status s = validate_asset_data(out.asset); !s.ok())
+    return Status(StatusCode::internal, "seam blend: " + s.message());
   // Overturning over the whole recording, not only the segment: the scene's claim.
   OverturnSettings pocket;
   pocket.min_gap = static_cast<float>(scene.solver.l0);

@@ -27,7 +27,8 @@ struct Profiles {
 
 ProfileDistance distance(const Profiles& p, size_t a, size_t b, double w) {
   const size_t n = p.samples;
-  return profile_distance({p.top_of(a), n}, {p.low_of(a), n}, {p.top_of(b), n}, {p.low_of(b), n}, w);
+  return profile_distance({p.top_of(a), n}, {p.low_of(a), n}, {p.top_of(b), n}, {p.low_of(b), n},
+                          w);
 }
 
 // D^2 only, giving up once it exceeds `bound` (most pairs are far from the best one).

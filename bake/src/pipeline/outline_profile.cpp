@@ -59,7 +59,8 @@ void sample_profile(std::span<const Vec2f> outline, ProfileSampling sampling, st
 }
 
 ProfileDistance profile_distance(std::span<const float> top_a, std::span<const float> low_a,
-                                 std::span<const float> top_b, std::span<const float> low_b, double w) {
+                                 std::span<const float> top_b, std::span<const float> low_b,
+                                 double w) {
   double sum = 0, worst = 0;
   for (size_t i = 0; i < top_a.size(); ++i) {
     const double dt = top_a[i] - top_b[i], dl = low_a[i] - low_b[i];

@@ -30,6 +30,7 @@ struct ProfileDistance {
   double max_abs = 0;
 };
 ProfileDistance profile_distance(std::span<const float> top_a, std::span<const float> low_a,
-                                 std::span<const float> top_b, std::span<const float> low_b, double w);
+                                 std::span<const float> top_b, std::span<const float> low_b,
+                                 double w);
 
 }  // namespace breakwave::bake
