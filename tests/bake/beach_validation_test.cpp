@@ -67,16 +67,6 @@ void survey_overturning(const Scene& s, const Recording& rec) {
   EXPECT_GT(tallest.lip, depth);  // the lip is a crest above the still water
 }
 
-// The wrap of the loop on the runtime's output surface (seam_jump.hpp), for `data`.
-testing::SeamJump wrap_jump(AssetData data, const testing::SeamJumpSettings& settings) {
-  auto asset = Asset::from_data(std::move(data));
-  EXPECT_TRUE(asset.ok()) << asset.status().message();
-  if (!asset.ok()) return {};
-  auto jump = testing::measure_seam_jump(asset.value(), settings);
-  EXPECT_TRUE(jump.ok()) << jump.status().message();
-  return jump.ok() ? jump.value() : testing::SeamJump{};
-}
-
 // One test for all the checks: ctest runs each test in its own process, each would bake anew.
 TEST(BeachValidation, OverturnsOnTheSlopeNeverOverTheFlatBedAndSplashIsSpray) {
   BakeSettings settings;
@@ -111,7 +101,11 @@ TEST(BeachValidation, OverturnsOnTheSlopeNeverOverTheFlatBedAndSplashIsSpray) {
     testing::SeamJumpSettings js;
     js.in_phase = in_phase;
     js.lines = in_phase ? 2 : 8;
-    const testing::SeamJump before = wrap_jump(plain, js), after = wrap_jump(out.asset, js);
+    auto measured_before = testing::measure_seam_jump(plain, js);
+    auto measured_after = testing::measure_seam_jump(out.asset, js);
+    ASSERT_TRUE(measured_before.ok()) << measured_before.status().message();
+    ASSERT_TRUE(measured_after.ok()) << measured_after.status().message();
+    const testing::SeamJump &before = measured_before.value(), &after = measured_after.value();
     std::printf(
         "%s: step at the wrap / mean step on the output surface: RMS %.2f -> %.2f, max %.2f -> "
         "%.2f after a %u-frame seam blend\n",

@@ -59,9 +59,7 @@ int report(const std::string& path, uint32_t blend_frames) {
                         : variant == 1 ? "8 lines, default pace, nearest"
                                        : "2 lines in phase, arc length";
     for (const AssetData* data : {&out.asset, static_cast<const AssetData*>(&blended)}) {
-      auto asset = Asset::from_data(*data);
-      if (!asset.ok()) return std::fprintf(stderr, "%s\n", asset.status().message().c_str()), 1;
-      auto jump = testing::measure_seam_jump(asset.value(), js);
+      auto jump = testing::measure_seam_jump(*data, js);
       if (!jump.ok()) return std::fprintf(stderr, "%s\n", jump.status().message().c_str()), 1;
       const std::string what =
           std::string(label) + (data == &out.asset ? ", no blend:" : ", blended:");

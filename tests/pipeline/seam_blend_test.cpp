@@ -66,10 +66,7 @@ AssetData blended(const Recording& rec, const LoopResult& loop, uint32_t frames,
 }
 
 testing::SeamJump jump_of(AssetData data, const testing::SeamJumpSettings& settings) {
-  auto asset = Asset::from_data(std::move(data));
-  EXPECT_TRUE(asset.ok()) << asset.status().message();
-  if (!asset.ok()) return {};
-  auto jump = testing::measure_seam_jump(asset.value(), settings);
+  auto jump = testing::measure_seam_jump(std::move(data), settings);
   EXPECT_TRUE(jump.ok()) << jump.status().message();
   return jump.ok() ? jump.value() : testing::SeamJump{};
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "breakwave/bake/pipeline/arc_length.hpp"
@@ -114,6 +115,12 @@ Result<SeamJump> measure_seam_jump(std::shared_ptr<const Asset> asset,
   out.step_rms /= double(out.steps);
   out.step_max /= double(out.steps);
   return out;
+}
+
+Result<SeamJump> measure_seam_jump(AssetData data, const SeamJumpSettings& settings) {
+  auto asset = Asset::from_data(std::move(data));
+  if (!asset) return asset.status();
+  return measure_seam_jump(std::move(asset).value(), settings);
 }
 
 }  // namespace breakwave::testing

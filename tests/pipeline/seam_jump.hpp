@@ -45,5 +45,7 @@ struct SeamJump {
 // cannot be made or built, or no step wraps.
 Result<SeamJump> measure_seam_jump(std::shared_ptr<const Asset> asset,
                                    const SeamJumpSettings& settings = {});
+// The same for an asset made from `data` (Asset::from_data).
+Result<SeamJump> measure_seam_jump(AssetData data, const SeamJumpSettings& settings = {});
 
 }  // namespace breakwave::testing
