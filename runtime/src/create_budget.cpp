@@ -32,8 +32,9 @@ CreateCost estimate_create_cost(const Asset& asset, const WaveSettings& s) {
   const uint64_t K = noise_rows_for(s.lines, s.dk), L = s.noise.table_length;
   CreateCost c;
   c.line_vertices = mul(n, V);
-  // Per vertex of a frame: points, points_x/y, foam (20 B) at up to twice that for growth.
-  c.outline_bytes = add(mul(40, T), mul(32, F));
+  // Per vertex of a frame: points, points_x/y, foam (20 B), grown by push_back: all the
+  // capacities a doubling vector asks for on the way sum to under 4 x its size.
+  c.outline_bytes = add(mul(80, T), mul(32, F));
   // Per vertex of the largest frame: create's scratch (32 B: keep, stack, foam, prefix and
   // suffix extrema), per-build buffers (24 B a line: px, py, qx, qy, prev_of, next_of), the
   // output mesh (52 B a line: a SurfaceVertex, 2 triangles of indices), a worker's tiling and

@@ -1,5 +1,6 @@
-// advance() and build() allocate nothing in steady state: every global operator new in this
-// executable is counted.
+// advance() and build() allocate nothing in steady state, and create plus the first build
+// allocate no more than estimate_create_cost() says: every global operator new in this
+// executable is counted, with its bytes.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -12,9 +13,11 @@
 
 namespace {
 std::atomic<uint64_t> g_allocations{0};  // test instrumentation only
+std::atomic<uint64_t> g_bytes{0};        // all bytes ever asked for (frees not subtracted)
 
 void* counted(std::size_t n) {
   ++g_allocations;
+  g_bytes += n;
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
@@ -59,6 +62,29 @@ TEST(Allocation, SteadyStateAdvanceAndBuildAllocateNothing) {
     }
     EXPECT_EQ(g_allocations.load() - before, 0u) << (cull ? "with thinning" : "all lines");
     EXPECT_GT(g.stats.sprites, 0u);
+  }
+}
+
+// The estimate create checks against limits.max_create_bytes bounds what create and the first
+// build ask for in all (so also their peak), across settings that weigh its terms differently.
+TEST(Allocation, CreateAndFirstBuildStayWithinTheEstimate) {
+  auto asset = testing::make_synthetic_asset();
+  for (int variant = 0; variant < 4; ++variant) {
+    WaveSettings s = default_wave_settings();
+    s.lines = variant == 1 ? 16 : variant == 2 ? 1024 : 256;
+    s.lod.decimation_tolerance = variant == 1 ? 0.002f : 0.0f;
+    s.spray.enabled = variant != 2;
+    s.smoothing.passes = variant == 3 ? 4 : 1;
+    s.noise.table_length = variant == 3 ? 4096 : 1024;
+    const CreateCost cost = estimate_create_cost(*asset, s);
+    const uint64_t before = g_bytes.load();
+    auto w = testing::make_instance(asset, s);
+    ASSERT_TRUE(w);
+    FrameGeometry g;
+    ASSERT_TRUE(w->build(View{}, g).ok());
+    const uint64_t used = g_bytes.load() - before;
+    EXPECT_LE(used, cost.bytes) << "variant " << variant;
+    EXPECT_GT(used, cost.bytes / 8) << "variant " << variant << ": the estimate is far too loose";
   }
 }
 

@@ -22,8 +22,8 @@ struct ResourceLimits {
 };
 
 // What create and the first build would allocate for `asset` under `settings`, from counts
-// alone (bytes; each term is meant as an upper bound, create_budget.cpp says what it counts):
-//   outlines  40 T + 32 F                T outline vertices in all F frames (x, y, foam; growth)
+// alone, in bytes: an upper bound on all they ask for (allocation_test checks it):
+//   outlines  80 T + 32 F                T outline vertices in all F frames (x, y, foam; growth)
 //   scratch   (32 + 24 n + 52 n + 160) V + 48 M   per-build buffers, output mesh, worker scratch
 //   spray     2 n M sizeof(Emitter) + 9 n         the spray system's emitter state
 //   noise     12 K L + 272 L + 20 n               the line sampler's table (K rows, length L)
