@@ -142,6 +142,8 @@ int main(int argc, char** argv) {
   cases.push_back({"huge counts (891 B)", "4 lines, foam off, limits raised",
                    [] { return crafted("huge-counts"); }, raised(4, false)});
   std::printf("| case | settings | create | ms | peak RSS [MiB] |\n|---|---|---|---:|---:|\n");
-  for (const Case& c : cases) run_case(c, seconds, cap);
+  const std::string only = argc > 3 ? argv[3] : "";
+  for (const Case& c : cases)
+    if ((c.name + " " + c.settings).find(only) != std::string::npos) run_case(c, seconds, cap);
   return 0;
 }
