@@ -45,16 +45,32 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
     m.candidates[nc++] = k;
     if (k + 1 >= n) break;
     const Box2 b = box_of(k);
-    const float dx = 0.5f * (b.x0 + b.x1) - view.eye[0], dy = 0.5f * (b.y0 + b.y1) - view.eye[1];
-    const float dz = float(k) * m.z_step - view.eye[2];
+    const float xm = 0.5f * (b.x0 + b.x1), ym = 0.5f * (b.y0 + b.y1);
+    float dx = xm - view.eye[0], dy = ym - view.eye[1], dz = float(k) * m.z_step - view.eye[2];
+    if (m.placed) {  // the line's middle in world space
+      dx = m.line_ox[k] + xm * m.line_nx[k] - view.eye[0];
+      dy = ym + m.world_y - view.eye[1];
+      dz = m.line_oz[k] + xm * m.line_nz[k] - view.eye[2];
+    }
     k = std::min(n - 1, k + thinning_stride(std::sqrt(dx * dx + dy * dy + dz * dz), m.settings.lod));
   }
   // Frustum culling of candidate pairs (a single line when there is only one).
   const auto visible = [&](uint32_t a, uint32_t b) {
     if (!view.cull) return true;
     const Box2 ba = box_of(a), bb = box_of(b);
-    const float lo[3] = {std::min(ba.x0, bb.x0), std::min(ba.y0, bb.y0), float(a) * m.z_step};
-    const float hi[3] = {std::max(ba.x1, bb.x1), std::max(ba.y1, bb.y1), float(b) * m.z_step};
+    if (!m.placed) {
+      const float lo[3] = {std::min(ba.x0, bb.x0), std::min(ba.y0, bb.y0), float(a) * m.z_step};
+      const float hi[3] = {std::max(ba.x1, bb.x1), std::max(ba.y1, bb.y1), float(b) * m.z_step};
+      return !box_outside_frustum(view.view_projection, lo, hi);
+    }
+    // World box of the two lines' ends (the strip's triangles lie in their vertices' hull).
+    float lo[3] = {INFINITY, std::min(ba.y0, bb.y0) + m.world_y, INFINITY};
+    float hi[3] = {-INFINITY, std::max(ba.y1, bb.y1) + m.world_y, -INFINITY};
+    for (const auto& [k, x] : {std::pair{a, ba.x0}, {a, ba.x1}, {b, bb.x0}, {b, bb.x1}}) {
+      const float wx = m.line_ox[k] + x * m.line_nx[k], wz = m.line_oz[k] + x * m.line_nz[k];
+      lo[0] = std::min(lo[0], wx), hi[0] = std::max(hi[0], wx);
+      lo[2] = std::min(lo[2], wz), hi[2] = std::max(hi[2], wz);
+    }
     return !box_outside_frustum(view.view_projection, lo, hi);
   };
   const uint32_t pairs = nc - 1;
@@ -106,6 +122,7 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "out of memory sizing the frame geometry");
   }
+  m.surface_box = m.current_box();
   m.building = true;
   ++m.build_number;
 
@@ -136,6 +153,11 @@ Status WaveInstance::end_build(FrameGeometry& out) {
   st.vertices = uint32_t(out.vertices.size());
   st.triangles = uint32_t(out.indices.size() / 3);
   st.sprites = uint32_t(out.sprites.size());
+  if (m.placed)
+    for (SpraySprite& p : out.sprites) {
+      const std::array<float, 3> w = m.to_world(p.x, p.y, p.z);
+      p.x = w[0], p.y = w[1], p.z = w[2];
+    }
   st.advance_ms = m.last_advance_ms;
   return {};
 }

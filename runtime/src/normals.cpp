@@ -72,7 +72,21 @@ void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker
     interior_normals(x, y, cx, cy, cz, n, nx, ny, nz);
     const float* foam_of = foam.data() + line_offset(b);
     SurfaceVertex* v = out.vertices.data() + vbase[b];
-    for (uint32_t i = 0; i < n; ++i) v[i] = {x[i], y[i], z, nx[i], ny[i], nz[i], foam_of[i]};
+    if (!placed) {
+      for (uint32_t i = 0; i < n; ++i) v[i] = {x[i], y[i], z, nx[i], ny[i], nz[i], foam_of[i]};
+      continue;
+    }
+    // Into the world: flume x along the line's direction N, z along T = (-N.z, N.x); the
+    // normal goes through the inverse transpose of the bend, whose z scale is 1 - bend x.
+    const uint32_t k = built[b];
+    const float ox = line_ox[k], oz = line_oz[k], dx = line_nx[k], dz = line_nz[k],
+                bend = line_bend[k];
+    for (uint32_t i = 0; i < n; ++i) {
+      const float c = nz[i] / (1.0f - bend * x[i]);
+      const float wx = nx[i] * dx - c * dz, wz = nx[i] * dz + c * dx;
+      const float inv = 1.0f / std::sqrt(wx * wx + ny[i] * ny[i] + wz * wz);
+      v[i] = {ox + x[i] * dx, y[i] + world_y, oz + x[i] * dz, wx * inv, ny[i] * inv, wz * inv, foam_of[i]};
+    }
   }
 }
 

@@ -9,12 +9,17 @@
 // to there (linked once per build by link_nearest), not their mean: a fan of many vertices
 // along a curve has its mean inside the curve, which would pull sparse, e.g. decimated,
 // outlines off their shape.
+#include <algorithm>
+
 #include "wave_instance_impl.hpp"
 
 namespace breakwave {
 
 void WaveInstance::Impl::stage_smoothing(uint32_t pass, uint32_t begin, uint32_t end, BuildWorker::Impl& w) {
-  const float weight = settings.smoothing.weight;
+  // A pass past settings.smoothing.passes only carries the edge taper (StageLayout::passes).
+  const float weight = pass < settings.smoothing.passes ? settings.smoothing.weight : 0.0f;
+  const bool last = pass + 1 == stages.passes, taper = last && tapered();
+  const Box2 g = surface_box;  // the bounds' promise (bounds.cpp): no vertex leaves it
   float* out_x = (pass + 1) % 2 ? qx.data() : px.data();  // level pass + 1 (see level())
   float* out_y = (pass + 1) % 2 ? qy.data() : py.data();
   float* __restrict mean_x = w.line_scratch.data();
@@ -46,12 +51,17 @@ void WaveInstance::Impl::stage_smoothing(uint32_t pass, uint32_t begin, uint32_t
       const float along = (mx * tx + my * ty) / (along_ok ? t2 : 1.0f);  // the part along the outline
       mx -= along * tx, my -= along * ty;
       const float k = along_ok ? weight : 0.0f;
-      dx[i] = x[i] + k * mx;
-      dy[i] = y[i] + k * my;
+      dx[i] = std::clamp(x[i] + k * mx, g.x0, g.x1);
+      dy[i] = std::clamp(y[i] + k * my, g.y0, g.y1);
     };
     move(0, 0, n > 1 ? 1 : 0);  // one-sided tangents at the ends, central differences inside
     for (uint32_t i = 1; i + 1 < n; ++i) move(i, i - 1, i + 1);
     if (n > 1) move(n - 1, n - 2, n - 1);
+    if (taper) {  // heights blend to still water towards the crest ends and the paddle side
+      const float wz = taper_z(built[b]), x0 = frame_box[sampler.frame(built[b])].x0;
+      for (uint32_t i = 0; i < n; ++i)
+        dy[i] = still_water + (dy[i] - still_water) * wz * taper_x(dx[i], x0);
+    }
   }
 }
 

@@ -145,6 +145,22 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
       m.max_vertices = std::max(m.max_vertices, m.points.size() - m.frame_offset[f]);
     }
     m.frame_offset[F] = uint32_t(m.points.size());
+    m.loop_box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (size_t f = 0; f < F; ++f) {
+      const Box2& b = m.frame_box[f];
+      if (m.frame_offset[f] == m.frame_offset[f + 1]) continue;  // an empty outline
+      m.loop_box = {std::min(m.loop_box.x0, b.x0), std::min(m.loop_box.y0, b.y0), std::max(m.loop_box.x1, b.x1),
+                    std::max(m.loop_box.y1, b.y1)};
+    }
+    if (!(m.loop_box.x0 <= m.loop_box.x1)) m.loop_box = {};
+    float longest_edge = 0;
+    for (size_t f = 0; f < F; ++f)
+      for (uint32_t i = m.frame_offset[f] + 1; i < m.frame_offset[f + 1]; ++i)
+        longest_edge = std::max(longest_edge, std::hypot(m.points[i].x - m.points[i - 1].x, m.points[i].y - m.points[i - 1].y));
+    m.smoothing_margin = settings.smoothing.weight * float(settings.smoothing.passes) * longest_edge;
+    m.offshore_extent = std::max(std::abs(m.loop_box.x0), std::abs(m.loop_box.x1));
+    m.still_water = asset_still_water_level(*m.asset) * m.scale;
+    m.frame_seconds = float(meta.frame_interval * time_scale);
     // Indices are 32-bit: every vertex and index of a frame must be addressable.
     if (double(settings.lines) * double(m.max_vertices) * 6.0 > double(UINT32_MAX))
       return Status(StatusCode::invalid_argument, "create: lines x outline vertices is too large for 32-bit indices");
@@ -168,6 +184,8 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     m.sprite_base.resize(n);
     m.last_frame.assign(n, 0);
     m.serial.impl_->reserve(m.max_vertices);
+    m.init_placement();
+    m.init_queries();
     return inst;
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "create: out of memory (lines x outline vertices too large?)");

@@ -30,6 +30,9 @@ struct Box2 {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
 
+// The flume y of still water [m, asset units] (still_water.cpp).
+float asset_still_water_level(const Asset& asset);
+
 // Stage numbering of a build (see BuildPlan): fixed stages around the smoothing passes.
 struct StageLayout {
   uint32_t passes = 1;
@@ -72,6 +75,28 @@ struct WaveInstance::Impl {
   size_t max_vertices = 0;
   std::vector<uint32_t> identity;  // 0, 1, 2, ...: the links between two copies of one frame
 
+  // Placement (placement.cpp). Line k's flume x = 0 lies at world (line_ox[k], world_y,
+  // line_oz[k]); flume x runs along (line_nx[k], 0, line_nz[k]); the coast's signed curvature
+  // there is line_bend[k] [1/m] (> 0: bending towards +x, where lines converge). `placed` is
+  // false for the identity, which writes the flume frame unchanged (bit for bit).
+  WavePlacement placement;
+  bool placed = false, straight = true;
+  float world_y = 0, heading_cos = 1, heading_sin = 0;
+  std::vector<float> line_ox, line_oz, line_nx, line_nz, line_bend;
+  float still_water = 0;    // flume y of still water [m, world units]
+  float offshore_extent = 0;  // largest |x| of any outline [m, world units]
+  Box2 loop_box;            // every outline of the loop (flume frame, world units)
+  float smoothing_margin = 0;  // how far past the outlines' box smoothing may move a vertex
+
+  // Water queries (water_queries.cpp): each stored frame's top surface height resampled on
+  // one x grid, heights[f * grid_n + j] at x = grid_x0 + j * grid_dx.
+  std::vector<float> heights;
+  uint32_t grid_n = 0;
+  float grid_x0 = 0, grid_dx = 1, grid_inv_dx = 1;
+  float frame_seconds = 1;  // a stored frame's playback duration [s]: interval x sqrt(lambda)
+  // One query at world (x, z): `what` = 1 height, 2 and the normal, 3 and the velocity.
+  WaterSample evaluate(float x, float z, int what) const;
+
   // Per-build state, sized at create.
   std::vector<uint32_t> candidates;   // lines after thinning
   std::vector<uint8_t> pair_visible;  // candidate pair j .. j+1 in view
@@ -108,6 +133,22 @@ struct WaveInstance::Impl {
     return frame_offset[sampler.frame(built[built_index])];
   }
   float line_z(uint32_t built_index) const { return float(built[built_index]) * z_step; }
+  // The edge taper's weight of line k (crest ends) and of flume x on a frame starting at x0.
+  float taper_z(uint32_t k) const;
+  float taper_x(float x, float x0) const;
+  bool tapered() const { return placement.taper.crest_ends > 0 || placement.taper.offshore > 0; }
+  // Sets the identity placement and the per-line frames (create).
+  void init_placement();
+  // The world position of flume (x, y, z), between lines by linear interpolation of their frames.
+  std::array<float, 3> to_world(float x, float y, float z) const;
+  // The flume-frame box (world units) every smoothed vertex of the current frame lies in:
+  // the union of every line's outline box (smoothing clamps into it), with still water when
+  // the taper is on. surface_box holds it during a build.
+  Box2 current_box() const;
+  Box2 surface_box;
+  // The world box of the flume box `g` spread over every line.
+  WorldBox world_box(const Box2& g) const;
+  void init_queries();
   // Built line b's positions after `level` smoothing passes: level 0 is the outline itself,
   // odd levels live in Q, even ones in P (pass p reads level p and writes level p + 1).
   LineXY level(uint32_t lvl, uint32_t b) const {

@@ -30,3 +30,5 @@ endif()
 add_executable(lod_error lod_error.cpp)
 target_link_libraries(lod_error PRIVATE breakwave::runtime breakwave_runtime_synthetic)
 breakwave_warnings(lod_error)
+breakwave_test(runtime_placement_test SOURCES placement_test.cpp
+               LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)

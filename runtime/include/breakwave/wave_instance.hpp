@@ -6,6 +6,8 @@
 // Coordinates: x along the flume, y up, z along the crest; line k lies at
 // z = k * line_spacing * world_scale. Lengths scale by world_scale (lambda) and times by
 // sqrt(lambda) (Froude similarity). Time is an integer tick counter plus a bounded remainder.
+// set_placement() maps that frame into the world (placement.hpp); the output, View, the
+// queries and the bounds are all in world space (the default placement is the identity).
 //
 // Threads: an instance is used by one thread at a time, except that the stages of one build
 // may run over disjoint item ranges on several threads (the job interface below). Instances
@@ -15,9 +17,11 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <span>
 
 #include "breakwave/asset.hpp"
 #include "breakwave/frame_geometry.hpp"
+#include "breakwave/placement.hpp"
 #include "breakwave/status.hpp"
 #include "breakwave/wave_settings.hpp"
 
@@ -26,7 +30,7 @@ namespace breakwave {
 // What build() needs to know about the camera.
 struct View {
   std::array<float, 16> view_projection{};  // column-major clip-from-world matrix (GL clip space)
-  std::array<float, 3> eye{};               // camera position [m], for distance LOD
+  std::array<float, 3> eye{};               // camera position [m] in world space, for distance LOD
   bool cull = true;                         // false: build every line
 };
 
@@ -79,6 +83,35 @@ class WaveInstance {
                  FrameGeometry& out);
   Status end_build(FrameGeometry& out);
   BuildWorker make_worker() const;
+
+  // Placement (placement.hpp): where the flume frame lies in the world. Call between builds;
+  // it allocates (a few floats per line), so not every frame. On error the old one stays.
+  Status set_placement(const WavePlacement& placement);
+  const WavePlacement& placement() const;
+  // [m] world y of still water: the level the ocean around the wave should be drawn at.
+  float still_water_level() const;
+
+  // Water queries at world (x, z) for the current time (time_seconds(); before the first
+  // advance that is t = 0, a valid time). They describe the surface build() outputs at full
+  // line resolution (no thinning; smoothing and edge taper included), whether or not it was
+  // built. Const, allocation-free, safe from many threads while nothing advances or places
+  // the instance. Off the wave: the still-water level, *on_wave = false. Error: x or z not
+  // finite. The batch forms check every point first and write nothing on error.
+  Result<float> water_height(float x, float z, bool* on_wave = nullptr) const;
+  Result<std::array<float, 3>> surface_normal(float x, float z, bool* on_wave = nullptr) const;
+  // The water's velocity normal to the surface, from the kinematic boundary condition
+  // (dh/dt between the line's stored frame now and the next, over the frame interval x
+  // sqrt(world_scale)); the part along the surface is not in the asset and is left 0.
+  Result<std::array<float, 3>> water_velocity(float x, float z, bool* on_wave = nullptr) const;
+  Result<WaterSample> sample_water(float x, float z) const;
+  Status water_heights(std::span<const std::array<float, 2>> xz, std::span<float> heights,
+                       std::span<uint8_t> on_wave = {}) const;
+  Status sample_water(std::span<const std::array<float, 2>> xz, std::span<WaterSample> out) const;
+
+  // Bounds of the surface (not the spray) in world space: the current frame's box (every
+  // vertex a build now could output) and a box over the whole loop (every time).
+  WorldBox frame_bounds() const;
+  WorldBox loop_bounds() const;
 
   const WaveSettings& settings() const;
   uint64_t ticks() const;                    // sampler steps taken
