@@ -14,6 +14,18 @@
 
 namespace breakwave {
 
+void WaveInstance::Impl::sprites_to_world(FrameGeometry& out) const {
+  for (uint32_t b = 0; b < built_count; ++b) {
+    const LineFrame l = line_world[built[b]];
+    const float z0 = line_z(b), y0 = world_y;
+    SpraySprite* s = out.sprites.data() + sprite_base[b];
+    for (uint32_t i = 0; i < sprite_count[b]; ++i) {
+      const float x = s[i].x, dz = s[i].z - z0;  // along T = (-N.z, N.x)
+      s[i].x = l.world_x(x) - dz * l.nz, s[i].y += y0, s[i].z = l.world_z(x) + dz * l.nx;
+    }
+  }
+}
+
 namespace {
 
 Box2 grown(Box2 b, float margin, bool tapered, float level) {
@@ -43,15 +55,16 @@ std::array<float, 3> WaveInstance::Impl::to_world(float x, float y, float z) con
             placement.position[2] - heading_sin * x + heading_cos * z};
   const uint32_t n = settings.lines;
   if (n == 1) {  // along the line's tangent T = (-N.z, N.x)
-    return {line_ox[0] + x * line_nx[0] - z * line_nz[0], y + world_y,
-            line_oz[0] + x * line_nz[0] + z * line_nx[0]};
+    const LineFrame& l = line_world[0];
+    return {l.world_x(x) - z * l.nz, y + world_y, l.world_z(x) + z * l.nx};
   }
   const float u = z / z_step;
   const uint32_t k = uint32_t(std::clamp(std::floor(u), 0.0f, float(n - 2)));
   const float f = u - float(k);
   const auto lerp = [f](float a, float b) { return a + (b - a) * f; };
-  const float ox = lerp(line_ox[k], line_ox[k + 1]), oz = lerp(line_oz[k], line_oz[k + 1]);
-  const float nx = lerp(line_nx[k], line_nx[k + 1]), nz = lerp(line_nz[k], line_nz[k + 1]);
+  const LineFrame &a = line_world[k], &b = line_world[k + 1];
+  const float ox = lerp(a.ox, b.ox), oz = lerp(a.oz, b.oz), nx = lerp(a.nx, b.nx),
+              nz = lerp(a.nz, b.nz);
   return {ox + x * nx, y + world_y, oz + x * nz};
 }
 
@@ -62,7 +75,7 @@ WorldBox WaveInstance::Impl::world_box(const Box2& g) const {
   w.hi = {-INFINITY, g.y1 + m.world_y, -INFINITY};
   for (uint32_t k = 0; k < m.settings.lines; ++k)
     for (const float x : {g.x0, g.x1}) {
-      const float wx = m.line_ox[k] + x * m.line_nx[k], wz = m.line_oz[k] + x * m.line_nz[k];
+      const float wx = m.line_world[k].world_x(x), wz = m.line_world[k].world_z(x);
       w.lo[0] = std::min(w.lo[0], wx), w.hi[0] = std::max(w.hi[0], wx);
       w.lo[2] = std::min(w.lo[2], wz), w.hi[2] = std::max(w.hi[2], wz);
     }

@@ -48,9 +48,9 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
     const float xm = 0.5f * (b.x0 + b.x1), ym = 0.5f * (b.y0 + b.y1);
     float dx = xm - view.eye[0], dy = ym - view.eye[1], dz = float(k) * m.z_step - view.eye[2];
     if (m.placed) {  // the line's middle in world space
-      dx = m.line_ox[k] + xm * m.line_nx[k] - view.eye[0];
+      dx = m.line_world[k].world_x(xm) - view.eye[0];
       dy = ym + m.world_y - view.eye[1];
-      dz = m.line_oz[k] + xm * m.line_nz[k] - view.eye[2];
+      dz = m.line_world[k].world_z(xm) - view.eye[2];
     }
     k = std::min(n - 1, k + thinning_stride(std::sqrt(dx * dx + dy * dy + dz * dz), m.settings.lod));
   }
@@ -67,7 +67,7 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
     float lo[3] = {INFINITY, std::min(ba.y0, bb.y0) + m.world_y, INFINITY};
     float hi[3] = {-INFINITY, std::max(ba.y1, bb.y1) + m.world_y, -INFINITY};
     for (const auto& [k, x] : {std::pair{a, ba.x0}, {a, ba.x1}, {b, bb.x0}, {b, bb.x1}}) {
-      const float wx = m.line_ox[k] + x * m.line_nx[k], wz = m.line_oz[k] + x * m.line_nz[k];
+      const float wx = m.line_world[k].world_x(x), wz = m.line_world[k].world_z(x);
       lo[0] = std::min(lo[0], wx), hi[0] = std::max(hi[0], wx);
       lo[2] = std::min(lo[2], wz), hi[2] = std::max(hi[2], wz);
     }
@@ -153,11 +153,7 @@ Status WaveInstance::end_build(FrameGeometry& out) {
   st.vertices = uint32_t(out.vertices.size());
   st.triangles = uint32_t(out.indices.size() / 3);
   st.sprites = uint32_t(out.sprites.size());
-  if (m.placed)
-    for (SpraySprite& p : out.sprites) {
-      const std::array<float, 3> w = m.to_world(p.x, p.y, p.z);
-      p.x = w[0], p.y = w[1], p.z = w[2];
-    }
+  if (m.placed) m.sprites_to_world(out);
   st.advance_ms = m.last_advance_ms;
   return {};
 }

@@ -28,6 +28,21 @@ void interior_normals(const float* __restrict x, const float* __restrict y, cons
   }
 }
 
+// One line into the world (a plain loop over restrict pointers too): flume x along the line's
+// direction N, z along T = (-N.z, N.x); the normal goes through the inverse transpose of the
+// bend, whose z scale is 1 - bend x. Writes world x and z to wx, wz.
+void place_line(const LineFrame& l, const float* __restrict x, uint32_t n, float* __restrict nx,
+                float* __restrict ny, float* __restrict nz, float* __restrict wx,
+                float* __restrict wz) {
+  for (uint32_t i = 0; i < n; ++i) {
+    const float c = nz[i] / (1.0f - l.bend * x[i]);
+    const float mx = nx[i] * l.nx - c * l.nz, mz = nx[i] * l.nz + c * l.nx;
+    const float inv = 1.0f / std::sqrt(mx * mx + ny[i] * ny[i] + mz * mz);
+    nx[i] = mx * inv, ny[i] *= inv, nz[i] = mz * inv;
+    wx[i] = l.ox + x[i] * l.nx, wz[i] = l.oz + x[i] * l.nz;
+  }
+}
+
 }  // namespace
 
 void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out) {
@@ -76,17 +91,9 @@ void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker
       for (uint32_t i = 0; i < n; ++i) v[i] = {x[i], y[i], z, nx[i], ny[i], nz[i], foam_of[i]};
       continue;
     }
-    // Into the world: flume x along the line's direction N, z along T = (-N.z, N.x); the
-    // normal goes through the inverse transpose of the bend, whose z scale is 1 - bend x.
-    const uint32_t k = built[b];
-    const float ox = line_ox[k], oz = line_oz[k], dx = line_nx[k], dz = line_nz[k],
-                bend = line_bend[k];
-    for (uint32_t i = 0; i < n; ++i) {
-      const float c = nz[i] / (1.0f - bend * x[i]);
-      const float wx = nx[i] * dx - c * dz, wz = nx[i] * dz + c * dx;
-      const float inv = 1.0f / std::sqrt(wx * wx + ny[i] * ny[i] + wz * wz);
-      v[i] = {ox + x[i] * dx, y[i] + world_y, oz + x[i] * dz, wx * inv, ny[i] * inv, wz * inv, foam_of[i]};
-    }
+    place_line(line_world[built[b]], x, n, nx, ny, nz, cx, cy);  // the across terms are spent
+    for (uint32_t i = 0; i < n; ++i)
+      v[i] = {cx[i], y[i] + world_y, cy[i], nx[i], ny[i], nz[i], foam_of[i]};
   }
 }
 

@@ -57,12 +57,8 @@ void sample_spline(const std::vector<std::array<float, 2>>& p, uint32_t per_span
 
 void WaveInstance::Impl::init_placement() {
   const uint32_t n = settings.lines;
-  line_ox.assign(n, 0.0f);
-  line_oz.resize(n);
-  line_nx.assign(n, 1.0f);
-  line_nz.assign(n, 0.0f);
-  line_bend.assign(n, 0.0f);
-  for (uint32_t k = 0; k < n; ++k) line_oz[k] = float(k) * z_step;
+  line_world.assign(n, LineFrame{});
+  for (uint32_t k = 0; k < n; ++k) line_world[k].oz = float(k) * z_step;
   placement = {};
   placed = false;
   straight = true;
@@ -83,13 +79,13 @@ Status WaveInstance::set_placement(const WavePlacement& p) {
   const uint32_t n = m.settings.lines;
   const double span = double(n - 1) * m.z_step;  // arc length the lines need
   const double c = std::cos(double(p.heading)), s = std::sin(double(p.heading));
-  std::vector<float> ox(n), oz(n), nx(n), nz(n), bend(n, 0.0f);
+  std::vector<LineFrame> lines(n);
   try {
     if (p.coast.empty()) {
       for (uint32_t k = 0; k < n; ++k) {
         const double z = double(float(k) * m.z_step);
-        ox[k] = float(p.position[0] + s * z), oz[k] = float(p.position[2] + c * z);
-        nx[k] = float(c), nz[k] = float(-s);
+        lines[k] = {float(p.position[0] + s * z), float(p.position[2] + c * z), float(c), float(-s),
+                    0.0f};
       }
     } else {
       const auto& q = p.coast;
@@ -146,24 +142,24 @@ Status WaveInstance::set_placement(const WavePlacement& p) {
         const double ul = std::hypot(ux, uz);
         ux /= ul, uz /= ul;
         const double wx = uz, wz = -ux;  // N: the tangent turned towards +x for a coast along +z
-        ox[k] = float(p.position[0] + c * px + s * pz),
-        oz[k] = float(p.position[2] - s * px + c * pz);
-        nx[k] = float(c * wx + s * wz), nz[k] = float(-s * wx + c * wz);
-        bend[k] = float(kappa[i] + (kappa[i + 1] - kappa[i]) * u);
+        lines[k] = {float(p.position[0] + c * px + s * pz), float(p.position[2] - s * px + c * pz),
+                    float(c * wx + s * wz), float(-s * wx + c * wz),
+                    float(kappa[i] + (kappa[i + 1] - kappa[i]) * u)};
       }
     }
     m.placement = p;
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "set_placement: out of memory");
   }
-  m.line_ox.swap(ox), m.line_oz.swap(oz), m.line_nx.swap(nx), m.line_nz.swap(nz),
-      m.line_bend.swap(bend);
+  m.line_world.swap(lines);
   m.straight = p.coast.empty();
   m.placed = !(m.straight && p.position == std::array<float, 3>{} && p.heading == 0);
   m.world_y = p.position[1];
   m.heading_cos = float(c), m.heading_sin = float(s);
   if (!m.placed) m.init_placement();
   m.placement = p;
+  m.coast_cell.clear();
+  if (!m.straight) m.index_coast_cells();
   m.stages.passes =
       std::max(m.settings.smoothing.passes, m.tapered() ? 1u : 0u);  // the taper rides a pass
   return {};
@@ -172,19 +168,40 @@ Status WaveInstance::set_placement(const WavePlacement& p) {
 const WavePlacement& WaveInstance::placement() const { return impl_->placement; }
 float WaveInstance::still_water_level() const { return impl_->world_y + impl_->still_water; }
 
+void WaveInstance::Impl::index_coast_cells() {
+  constexpr uint32_t kCells = 64;  // along the longer side of the wave's world box
+  const WorldBox box = world_box(loop_box);
+  const float size = std::max({box.hi[0] - box.lo[0], box.hi[2] - box.lo[2], 1e-6f});
+  cell_inv = float(kCells) / size;
+  cell_x0 = box.lo[0], cell_z0 = box.lo[2];
+  cells_x = uint32_t((box.hi[0] - box.lo[0]) * cell_inv) + 1;
+  cells_z = uint32_t((box.hi[2] - box.lo[2]) * cell_inv) + 1;
+  const uint32_t n = settings.lines;
+  coast_cell.assign(size_t(cells_x) * cells_z, {UINT32_MAX, 0});
+  // Each line from loop_box.x0 to x1 in steps of a third of a cell.
+  const uint32_t steps = uint32_t((loop_box.x1 - loop_box.x0) * cell_inv * 3) + 2;
+  for (uint32_t k = 0; k < n; ++k)
+    for (uint32_t i = 0; i <= steps; ++i) {
+      const float x = loop_box.x0 + (loop_box.x1 - loop_box.x0) * float(i) / float(steps);
+      const float cx = (line_world[k].world_x(x) - cell_x0) * cell_inv,
+                  cz = (line_world[k].world_z(x) - cell_z0) * cell_inv;
+      const uint32_t ix = std::min(uint32_t(std::max(cx, 0.0f)), cells_x - 1),
+                     iz = std::min(uint32_t(std::max(cz, 0.0f)), cells_z - 1);
+      auto& c = coast_cell[size_t(iz) * cells_x + ix];
+      c = {std::min(c[0], k), std::max(c[1], k)};
+    }
+  for (auto& c : coast_cell)
+    c = c[0] == UINT32_MAX
+            ? std::array<uint32_t, 2>{0, n - 1}
+            : std::array<uint32_t, 2>{c[0] > 0 ? c[0] - 1 : 0, std::min(c[1] + 1, n - 1)};
+}
+
 float WaveInstance::Impl::taper_z(uint32_t k) const {
   const float d = placement.taper.crest_ends;
   if (!(d > 0)) return 1.0f;
   const float edge = std::min(float(k), float(settings.lines - 1 - k)) * z_step;
   const float u = std::min(edge / d, 1.0f);
   return u * u * (3.0f - 2.0f * u);  // smoothstep
-}
-
-float WaveInstance::Impl::taper_x(float x, float x0) const {
-  const float d = placement.taper.offshore;
-  if (!(d > 0)) return 1.0f;
-  const float u = std::clamp((x - x0) / d, 0.0f, 1.0f);
-  return u * u * (3.0f - 2.0f * u);
 }
 
 }  // namespace breakwave

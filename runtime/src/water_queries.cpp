@@ -88,33 +88,37 @@ WaterSample WaveInstance::Impl::evaluate(float X, float Z, int what) const {
     p.x = x;
   } else {
     // The line pair whose tangential offsets t_k = (P - O_k) . T_k change sign (t falls with k
-    // wherever bend x < 1, which set_placement checked for the whole wave).
+    // wherever bend x < 1, which set_placement checked for the whole wave): a binary search
+    // among the lines that cross the point's cell (all lines if they do not bracket it).
+    const LineFrame* L = line_world.data();
     const auto t_of = [&](uint32_t k) {
-      return (X - line_ox[k]) * -line_nz[k] + (Z - line_oz[k]) * line_nx[k];
+      return (X - L[k].ox) * -L[k].nz + (Z - L[k].oz) * L[k].nx;
     };
-    const auto x_of = [&](uint32_t k) {
-      return (X - line_ox[k]) * line_nx[k] + (Z - line_oz[k]) * line_nz[k];
-    };
+    const auto x_of = [&](uint32_t k) { return (X - L[k].ox) * L[k].nx + (Z - L[k].oz) * L[k].nz; };
     if (n == 1) {
       if (std::abs(t_of(0)) > 0.5f * z_step) return out;
       p.x = x_of(0);
     } else {
-      uint32_t lo = 0, hi = n - 1;
-      const float t_lo = t_of(0), t_hi = t_of(n - 1);
-      if (!(t_lo >= 0 && t_hi <= 0)) return out;
-      while (hi - lo > 1) {
-        const uint32_t mid = (lo + hi) / 2;
-        (t_of(mid) >= 0 ? lo : hi) = mid;
+      const float cx = (X - cell_x0) * cell_inv, cz = (Z - cell_z0) * cell_inv;
+      if (!(cx >= 0 && cz >= 0 && cx < float(cells_x) && cz < float(cells_z))) return out;
+      auto [lo, hi] = coast_cell[size_t(cz) * cells_x + size_t(cx)];
+      if (!(t_of(lo) >= 0 && t_of(hi) <= 0)) lo = 0, hi = n - 1;
+      if (!(t_of(lo) >= 0 && t_of(hi) <= 0) || lo == hi) return out;
+      // The last k < hi with t_k >= 0 (branch-free: the side is as good as random).
+      for (uint32_t len = hi - lo; len > 1;) {
+        const uint32_t half = len / 2;
+        lo = t_of(lo + half) >= 0 ? lo + half : lo;
+        len -= half;
       }
-      const float ta = t_of(lo), tb = t_of(hi);
+      const float ta = t_of(lo), tb = t_of(lo + 1);
       p.k = lo;
       p.f = ta - tb > 0 ? ta / (ta - tb) : 0.0f;
-      p.x = x_of(lo) + (x_of(hi) - x_of(lo)) * p.f;
+      p.x = x_of(lo) + (x_of(lo + 1) - x_of(lo)) * p.f;
     }
-    const uint32_t k1 = std::min(p.k + 1, n - 1);
-    p.nx = line_nx[p.k] + (line_nx[k1] - line_nx[p.k]) * p.f;
-    p.nz = line_nz[p.k] + (line_nz[k1] - line_nz[p.k]) * p.f;
-    p.stretch = 1.0f - (line_bend[p.k] + (line_bend[k1] - line_bend[p.k]) * p.f) * p.x;
+    const LineFrame &a = L[p.k], &b = L[std::min(p.k + 1, n - 1)];
+    p.nx = a.nx + (b.nx - a.nx) * p.f;
+    p.nz = a.nz + (b.nz - a.nz) * p.f;
+    p.stretch = 1.0f - (a.bend + (b.bend - a.bend) * p.f) * p.x;
   }
   const uint32_t k0 = p.k, k1 = std::min(p.k + 1, n - 1);
   const Box2 &b0 = frame_box[sampler.frame(k0)], &b1 = frame_box[sampler.frame(k1)];
@@ -131,34 +135,37 @@ WaterSample WaveInstance::Impl::evaluate(float X, float Z, int what) const {
             last = std::min(int(n) - 1, int(k0) + 1 + int(passes));
   float h[2][2][2];  // [frame now / next][line k0 / k1][cell end j / j + 1]
   for (int step = 0; step < (what >= 3 ? 2 : 1); ++step) {
-    float H[kMaxWindow][2], G[kMaxWindow][2];
+    float buffer[2][kMaxWindow][2];
+    float(*H)[2] = buffer[0];
+    float(*G)[2] = buffer[1];
     for (int k = first; k <= last; ++k) {
       const uint32_t f = (sampler.frame(uint32_t(k)) + uint32_t(step)) % F;
       const float* row = heights.data() + size_t(f) * grid_n + j;
       H[k - first][0] = row[0], H[k - first][1] = row[1];
     }
     // Pass q: each line towards the mean of its neighbours (one that is missing: the other one
-    // counted twice), as stage_smoothing does; the window's edges are only read.
-    for (uint32_t q = 0; q < passes; ++q) {
-      for (int k = first; k <= last; ++k) {
-        const int l = k > 0 ? k - 1 : std::min(k + 1, int(n) - 1),
-                  r = k + 1 < int(n) ? k + 1 : std::max(k - 1, 0);
+    // counted twice), as stage_smoothing does. Lines [lo, hi] hold valid values; a pass loses
+    // one at each side that is not the wave's end.
+    for (int q = 0, lo = first, hi = last; q < int(passes); ++q) {
+      lo += lo > 0, hi -= hi < int(n) - 1;
+      for (int k = lo; k <= hi; ++k) {
+        const int l = k > 0 ? k - 1 : std::min(k + 1, int(n) - 1);
+        const int r = k + 1 < int(n) ? k + 1 : std::max(k - 1, 0);
         for (int e = 0; e < 2; ++e) {
-          const float a = H[std::clamp(l, first, last) - first][e],
-                      c = H[std::clamp(r, first, last) - first][e];
           const float self = H[k - first][e];
-          G[k - first][e] = self + w * (0.5f * (a + c) - self);
+          G[k - first][e] = self + w * (0.5f * (H[l - first][e] + H[r - first][e]) - self);
         }
       }
-      std::copy(&G[0][0], &G[0][0] + 2 * (last - first + 1), &H[0][0]);
+      std::swap(H, G);
     }
     for (int line = 0; line < 2; ++line) {
       const uint32_t k = line ? k1 : k0;
+      for (int e = 0; e < 2; ++e) h[step][line][e] = H[int(k) - first][e];
+      if (!tapered()) continue;
       const float wz = taper_z(k), x0 = frame_box[sampler.frame(k)].x0;
       for (int e = 0; e < 2; ++e) {
-        const float y = H[int(k) - first][e];
         const float wx = taper_x(grid_x0 + float(j + uint32_t(e)) * grid_dx, x0);
-        h[step][line][e] = tapered() ? still_water + (y - still_water) * wz * wx : y;
+        h[step][line][e] = still_water + (h[step][line][e] - still_water) * wz * wx;
       }
     }
   }

@@ -1,6 +1,7 @@
 // WaveInstance internals shared by its source files (not installed).
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "breakwave/wave_instance.hpp"
@@ -28,6 +29,15 @@ class BuildPool;
 
 struct Box2 {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+// Where line k lies in the world: its flume x = 0 at world (ox, y, oz), flume x along the unit
+// (nx, 0, nz); bend is the coast's signed curvature there [1/m] (> 0: bending towards +x,
+// where the lines converge).
+struct LineFrame {
+  float ox = 0, oz = 0, nx = 1, nz = 0, bend = 0;
+  float world_x(float x) const { return ox + x * nx; }  // of flume x on this line
+  float world_z(float x) const { return oz + x * nz; }
 };
 
 // The flume y of still water [m, asset units] (still_water.cpp).
@@ -75,14 +85,18 @@ struct WaveInstance::Impl {
   size_t max_vertices = 0;
   std::vector<uint32_t> identity;  // 0, 1, 2, ...: the links between two copies of one frame
 
-  // Placement (placement.cpp). Line k's flume x = 0 lies at world (line_ox[k], world_y,
-  // line_oz[k]); flume x runs along (line_nx[k], 0, line_nz[k]); the coast's signed curvature
-  // there is line_bend[k] [1/m] (> 0: bending towards +x, where lines converge). `placed` is
-  // false for the identity, which writes the flume frame unchanged (bit for bit).
+  // Placement (placement.cpp): each line's LineFrame. `placed` is false for the identity,
+  // which writes the flume frame unchanged (bit for bit).
   WavePlacement placement;
   bool placed = false, straight = true;
   float world_y = 0, heading_cos = 1, heading_sin = 0;
-  std::vector<float> line_ox, line_oz, line_nx, line_nz, line_bend;
+  std::vector<LineFrame> line_world;
+  // Along a coast, which lines cross each cell of a coarse world grid over the wave: queries
+  // search only those (coast_cell[iz * cells_x + ix] = first, last line, one either side added).
+  std::vector<std::array<uint32_t, 2>> coast_cell;
+  uint32_t cells_x = 0, cells_z = 0;
+  float cell_x0 = 0, cell_z0 = 0, cell_inv = 1;
+  void index_coast_cells();
   float still_water = 0;    // flume y of still water [m, world units]
   float offshore_extent = 0;  // largest |x| of any outline [m, world units]
   Box2 loop_box;            // every outline of the loop (flume frame, world units)
@@ -135,12 +149,20 @@ struct WaveInstance::Impl {
   float line_z(uint32_t built_index) const { return float(built[built_index]) * z_step; }
   // The edge taper's weight of line k (crest ends) and of flume x on a frame starting at x0.
   float taper_z(uint32_t k) const;
-  float taper_x(float x, float x0) const;
+  float taper_x(float x, float x0) const {
+    const float d = placement.taper.offshore;
+    if (!(d > 0)) return 1.0f;
+    const float u = std::clamp((x - x0) / d, 0.0f, 1.0f);
+    return u * u * (3.0f - 2.0f * u);  // smoothstep
+  }
   bool tapered() const { return placement.taper.crest_ends > 0 || placement.taper.offshore > 0; }
   // Sets the identity placement and the per-line frames (create).
   void init_placement();
   // The world position of flume (x, y, z), between lines by linear interpolation of their frames.
   std::array<float, 3> to_world(float x, float y, float z) const;
+  // The sprites of each built line from the flume into the world, by the line's frame (their
+  // offset in z from the line along its tangent).
+  void sprites_to_world(FrameGeometry& out) const;
   // The flume-frame box (world units) every smoothed vertex of the current frame lies in:
   // the union of every line's outline box (smoothing clamps into it), with still water when
   // the taper is on. surface_box holds it during a build.

@@ -10,6 +10,8 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -17,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "breakwave/wave_instance.hpp"
 #include "synthetic_asset.hpp"
@@ -44,13 +47,18 @@ double thread_ms() {
 // The instance after a warm-up of 240 frames that covers lips and spray; null (and the
 // benchmark skipped) when it cannot be made.
 WaveInstancePtr warm_instance(benchmark::State& state, const std::shared_ptr<const Asset>& asset,
-                              const WaveSettings& s, const View& view, FrameGeometry& g) {
+                              const WaveSettings& s, const View& view, FrameGeometry& g,
+                              const WavePlacement& placement = {}) {
   auto r = WaveInstance::create(asset, s);
   if (!r) {
     state.SkipWithError(r.status().message().c_str());
     return nullptr;
   }
   WaveInstancePtr w = std::move(r).value();
+  if (Status st = w->set_placement(placement); !st.ok()) {
+    state.SkipWithError(st.message().c_str());
+    return nullptr;
+  }
   for (int i = 0; i < 240; ++i) {
     w->advance(1.0 / 60);
     w->build(view, g);
@@ -94,13 +102,14 @@ void run_frames(benchmark::State& state, const std::shared_ptr<const Asset>& ass
 }
 
 // One frame through the job interface on this thread, each phase timed in thread-CPU time.
-void run_phases(benchmark::State& state, const std::shared_ptr<const Asset>& asset, uint32_t lines) {
+void run_phases(benchmark::State& state, const std::shared_ptr<const Asset>& asset, uint32_t lines,
+                const WavePlacement& placement = {}) {
   WaveSettings s;
   s.lines = lines;
   FrameGeometry g;
   View view;
   view.eye = {3.0f, 1.5f, -1.0f};
-  WaveInstancePtr w = warm_instance(state, asset, s, view, g);
+  WaveInstancePtr w = warm_instance(state, asset, s, view, g, placement);
   if (!w) return;
   BuildWorker worker = w->make_worker();
   double phase_ms[5] = {};  // advance, tiling (with culling), smoothing, normals, spray
@@ -132,6 +141,94 @@ void run_phases(benchmark::State& state, const std::shared_ptr<const Asset>& ass
 
 void BM_Frame_Phases(benchmark::State& state) { run_phases(state, asset_with_spacing(0.02f), uint32_t(state.range(0))); }
 BENCHMARK(BM_Frame_Phases)->Arg(256)->Unit(benchmark::kMillisecond);
+
+// A 12 m bay: the coast is an arc bending towards the shore (the synthetic flume is 6 m, the
+// 256 lines span 5.1 m of it), optionally with the edge taper.
+WavePlacement curved_coast(bool taper) {
+  WavePlacement p;
+  p.position = {40.0f, 1.0f, -20.0f};
+  p.heading = 0.5f;
+  for (int i = 0; i <= 12; ++i) {
+    const float a = 6.0f / 12.0f * float(i) / 12;
+    p.coast.push_back({12.0f - 12.0f * std::cos(a), 12.0f * std::sin(a)});
+  }
+  if (taper) p.taper = {0.5f, 0.5f};
+  return p;
+}
+
+// Placement at 256 lines, in thread-CPU time: the same frames built by three instances in
+// lockstep (so each frame's content is the same for all three): the identity (the flume frame),
+// the curved coast, and the curved coast with the edge taper. build_*_ms per frame, and the
+// ratios against the identity.
+void BM_Frame_Placement(benchmark::State& state) {
+  WaveSettings s;
+  s.lines = 256;
+  View view;
+  view.eye = {3.0f, 1.5f, -1.0f};
+  FrameGeometry g[3];
+  const WavePlacement placements[3] = {WavePlacement{}, curved_coast(false), curved_coast(true)};
+  WaveInstancePtr w[3];
+  for (int i = 0; i < 3; ++i)
+    if (!(w[i] = warm_instance(state, asset_with_spacing(0.02f), s, view, g[i], placements[i]))) return;
+  double ms[3] = {};
+  for (auto _ : state)
+    for (int i = 0; i < 3; ++i) {
+      w[i]->advance(1.0 / 60);
+      const double t = thread_ms();
+      w[i]->build(view, g[i]);
+      ms[i] += thread_ms() - t;
+    }
+  const double n = double(state.iterations());
+  state.counters["build_identity_ms"] = ms[0] / n;
+  state.counters["build_coast_ms"] = ms[1] / n;
+  state.counters["build_coast_taper_ms"] = ms[2] / n;
+  state.counters["coast_ratio"] = ms[1] / ms[0];
+  state.counters["coast_taper_ratio"] = ms[2] / ms[0];
+}
+BENCHMARK(BM_Frame_Placement)->Unit(benchmark::kMillisecond);
+
+// Water queries on one core, in batches over the wave (256 lines, along the curved coast):
+// state.range(0) = 0 heights only (water_heights), 1 everything (sample_water: height, normal,
+// velocity).
+void BM_Query(benchmark::State& state) {
+  WaveSettings s;
+  s.lines = 256;
+  FrameGeometry g;
+  View view;
+  WaveInstancePtr w =
+      warm_instance(state, asset_with_spacing(0.02f), s, view, g, curved_coast(false));
+  if (!w) return;
+  const WorldBox box = w->frame_bounds();
+  // Points on the wave: a scattered 128 x 128 grid over its box, those the queries say are on
+  // it (state.range(1) = 0: every grid point, about half of them off the wave).
+  std::vector<std::array<float, 2>> xz;
+  for (size_t i = 0; i < 128 * 128; ++i) {
+    const std::array<float, 2> p{
+        box.lo[0] + (box.hi[0] - box.lo[0]) * float((i * 37) % 128) / 128.0f,
+        box.lo[2] + (box.hi[2] - box.lo[2]) * float(i / 128) / 128.0f};
+    bool on = false;
+    (void)w->water_height(p[0], p[1], &on);
+    if (on || state.range(1) == 0) xz.push_back(p);
+  }
+  std::vector<float> h(xz.size());
+  std::vector<uint8_t> on(xz.size());
+  std::vector<WaterSample> out(xz.size());
+  for (auto _ : state) {
+    if (state.range(0) == 0)
+      w->water_heights(xz, h, on);
+    else
+      w->sample_water(xz, out);
+    benchmark::DoNotOptimize(h.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  w->water_heights(xz, h, on);
+  state.counters["on_wave"] =
+      double(std::count(on.begin(), on.end(), uint8_t(1))) / double(xz.size());
+  state.counters["ns_per_point"] =
+      benchmark::Counter(double(xz.size()) * double(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_Query)->ArgsProduct({{0, 1}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 // The frame at the paper's scale and its curve in lines (256 = the paper's 256 slices).
 void BM_Frame_Lines(benchmark::State& state) {
