@@ -31,8 +31,8 @@ void print_asset(const Asset& a, const AssetFileLayout& l) {
     total_v += f.outline.size();
     total_s += f.splash.size();
   }
-  // What the frames would take as plain float32 records: 8 bytes a vertex, 20 a particle.
-  const uint64_t plain = total_v * 8 + total_s * 20;
+  // What the frames would take as plain float32 records: 8 bytes a vertex, 24 a particle.
+  const uint64_t plain = total_v * 8 + total_s * 24;
   const double n = double(a.frame_count());
   std::printf("format          %u.%u, %llu bytes\n", l.version_major, l.version_minor,
               static_cast<unsigned long long>(l.file_size));
@@ -47,6 +47,7 @@ void print_asset(const Asset& a, const AssetFileLayout& l) {
   std::printf("domain          [%g, %g] x [%g, %g] m\n", m.domain_min.x, m.domain_max.x,
               m.domain_min.y, m.domain_max.y);
   std::printf("wave            period %.6g s, height %.6g m\n", m.wavemaker_period, m.wave_height);
+  std::printf("still water     y = %.6g m\n", m.still_water_level);
   std::printf("ground profile  %zu points\n", a.ground_profile().size());
   std::printf("outline         %zu..%zu vertices per frame (mean %.1f)\n", min_v, max_v,
               double(total_v) / n);

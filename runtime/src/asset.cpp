@@ -19,6 +19,8 @@ Status validate_asset_data(const AssetData& d) {
     return bad("metadata.frame_interval must be a positive number");
   if (!(d.meta.particle_spacing >= 0) || !std::isfinite(d.meta.particle_spacing))
     return bad("metadata.particle_spacing must be a finite number >= 0");
+  if (!std::isfinite(d.meta.still_water_level))
+    return bad("metadata.still_water_level must be a finite number");
   if (d.meta.loop_end < d.meta.loop_start)
     return bad("metadata.loop_end (" + std::to_string(d.meta.loop_end) + ") is before loop_start (" +
                std::to_string(d.meta.loop_start) + ")");
@@ -32,7 +34,7 @@ Status validate_asset_data(const AssetData& d) {
       if (!finite(p)) return bad("frame " + std::to_string(i) + ": outline has a non-finite point");
     for (const SplashParticle& s : d.frames[i].splash)
       if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.density_ratio) ||
-          !std::isfinite(s.speed))
+          !std::isfinite(s.vx) || !std::isfinite(s.vy))
         return bad("frame " + std::to_string(i) + ": splash particle " + std::to_string(s.id) +
                    " has a non-finite value");
   }

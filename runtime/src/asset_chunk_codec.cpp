@@ -5,10 +5,10 @@
 //   outline.x   per frame, per vertex: x - previous vertex's x (first: x)       [units]
 //   outline.y   the same for y
 //   splash.id   per frame, per particle: id - previous particle's id (first: id)
-//   splash.x/y/n/v   per particle: value - prediction, one stream per quantity
+//   splash.x/y/n/vx/vy   per particle: value - prediction, one stream per quantity
 //
 // A splash particle's prediction comes from the particle with the same id in the previous
-// frame of the chunk (B) and the one before (A): position and speed, which change smoothly
+// frame of the chunk (B) and the one before (A): position and velocity, which change smoothly
 // under gravity, continue linearly, 2B - A; n/n0, which is noisy, stays, B. Without a B it is the
 // previous particle of the same frame, and 0 for the first. Encoder and decoder derive the same
 // references from the ids.
@@ -22,9 +22,14 @@ namespace breakwave::asset_format {
 
 namespace {
 
-constexpr int kChannels = 4;  // x, y, n/n0, speed
+constexpr int kChannels = 5;  // x, y, n/n0, vx, vy
 constexpr const char* kChannelName[kChannels] = {"splash.x", "splash.y", "splash.density_ratio",
-                                                 "splash.speed"};
+                                                 "splash.vx", "splash.vy"};
+
+// Channel c of a particle, in the order above.
+float* channel(SplashParticle& s, int c) {
+  return c == 0 ? &s.x : c == 1 ? &s.y : c == 2 ? &s.density_ratio : c == 3 ? &s.vx : &s.vy;
+}
 
 // ref[k]: index (within the chunk) of the particle with k's id in the previous frame, or -1.
 // Both lists are sorted by id in a valid asset; the forward walk is also well defined
@@ -54,7 +59,7 @@ int64_t predict(int c, size_t k, bool first_in_frame, std::span<const int64_t> v
 }
 
 double channel_step(int c, const Quantizer& q) {
-  return c < 2 ? q.step : c == 2 ? q.density_step : q.speed_step;
+  return c < 2 ? q.step : c == 2 ? q.density_step : q.velocity_step;
 }
 
 }  // namespace
@@ -103,8 +108,8 @@ Result<std::vector<std::byte>> encode_chunk(std::span<const AssetFrame> frames,
   for (int c = 0; c < kChannels; ++c) {
     size_t k = 0;
     for (const AssetFrame& f : frames)
-      for (const SplashParticle& s : f.splash) {
-        const double v = c == 0 ? s.x : c == 1 ? s.y : c == 2 ? s.density_ratio : s.speed;
+      for (SplashParticle s : f.splash) {
+        const double v = *channel(s, c);
         const double origin = c == 0 ? q.origin_x : c == 1 ? q.origin_y : 0.0;
         const double u = std::round((v - origin) / channel_step(c, q));
         if (!(std::abs(u) <= double(kMaxUnits)))
@@ -192,7 +197,7 @@ Status decode_chunk(std::span<const std::byte> raw, const std::string& where, co
         if (!residual(pred, value[k], kChannelName[c])) return r.status();
         const double origin = c == 0 ? q.origin_x : c == 1 ? q.origin_y : 0.0;
         const float v = from_units(value[k], origin, channel_step(c, q));
-        (c == 0 ? s.x : c == 1 ? s.y : c == 2 ? s.density_ratio : s.speed) = v;
+        *channel(s, c) = v;
         ++k;
       }
   }

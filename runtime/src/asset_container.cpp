@@ -37,7 +37,7 @@ std::vector<std::byte> encode_container(std::span<const SectionBlob> sections) {
   w.u32(kHeaderSize);
   w.u32(static_cast<uint32_t>(sections.size()));
   w.u64(file_size);
-  w.u32(0);  // header flags, none defined in 1.0
+  w.u32(0);  // header flags, none defined
   w.u32(0);  // header checksum, patched below
   uint64_t offset = table_end;
   for (const SectionBlob& s : sections) {
@@ -88,6 +88,11 @@ Result<Container> parse_container(std::span<const std::byte> file, const std::st
   r.u16(c.major, "version_major");
   r.u16(c.minor, "version_minor");
   // The major version is checked before anything else: a later major may change the rest.
+  if (c.major == 1)
+    return Status(StatusCode::unsupported,
+                  name + ": version 1 asset: rebake with this tool (format version " +
+                      std::to_string(kVersionMajor) +
+                      " adds the splash velocity and the still-water level)");
   if (c.major != kVersionMajor)
     return Status(StatusCode::unsupported, name + ": format version " + std::to_string(c.major) +
                                                "." + std::to_string(c.minor) +

@@ -1,4 +1,4 @@
-// The .bwave version 1 layout: constants, the container (header + section table), and the
+// The .bwave version 2 layout: constants, the container (header + section table), and the
 // section codecs. docs/asset-format.md is the specification; keep the two in step.
 #pragma once
 
@@ -16,11 +16,11 @@ namespace breakwave::asset_format {
 
 // PNG-style magic: a high byte catches 7-bit transfers, CR LF / LF catch newline mangling.
 inline constexpr std::array<uint8_t, 8> kMagic = {0x89, 'B', 'W', 'V', '\r', '\n', 0x1A, '\n'};
-inline constexpr uint16_t kVersionMajor = 1;
+inline constexpr uint16_t kVersionMajor = 2;  // 2: splash velocity, still-water level
 inline constexpr uint16_t kVersionMinor = 0;
 // Written little-endian it reads 04 03 02 01; a byte-swapped writer would be caught.
 inline constexpr uint32_t kEndianMarker = 0x01020304;
-inline constexpr uint32_t kHeaderSize = 40;        // fixed header of version 1.0
+inline constexpr uint32_t kHeaderSize = 40;        // fixed header since version 1.0
 inline constexpr uint32_t kMaxHeaderSize = 4096;   // later minors may grow the header
 inline constexpr uint32_t kHeaderChecksumAt = 36;  // offset of the header CRC-32
 inline constexpr uint32_t kSectionEntrySize = 32;
@@ -47,13 +47,13 @@ inline constexpr uint64_t kMaxTotalRawBytes = uint64_t(256) << 20;  // all chunk
 inline constexpr int kZstdLevel = 19;  // fixed, so the same input gives the same bytes
 // Quantized coordinates are integers in [0, kMaxUnits] steps of `step` from `origin`.
 inline constexpr int64_t kMaxUnits = int64_t(1) << 30;
-inline constexpr double kStepsPerSpacing = 128;     // step = l0 / 128: error <= l0 / 256
-inline constexpr double kDensityStep = 1.0 / 1024;  // n/n0 error <= 4.9e-4
-inline constexpr double kSpeedStep = 1.0 / 1024;    // [m/s]; speed error <= 0.49 mm/s
-// The smallest encodings: a vertex is two 1-byte varints, a splash particle five (id and
-// four quantities). The reader bounds counts with these before it allocates.
+inline constexpr double kStepsPerSpacing = 128;      // step = l0 / 128: error <= l0 / 256
+inline constexpr double kDensityStep = 1.0 / 1024;   // n/n0 error <= 4.9e-4
+inline constexpr double kVelocityStep = 1.0 / 1024;  // [m/s]; vx, vy error <= 0.49 mm/s
+// The smallest encodings: a vertex is two 1-byte varints, a splash particle six (id and
+// five quantities). The reader bounds counts with these before it allocates.
 inline constexpr uint64_t kMinVertexBytes = 2;
-inline constexpr uint64_t kMinSplashBytes = 5;
+inline constexpr uint64_t kMinSplashBytes = 6;
 
 std::string kind_name(uint32_t kind);  // "META", or "0x00ab12cd" when not printable
 
@@ -94,12 +94,12 @@ std::vector<std::byte> encode_ground(std::span<const Vec2f> profile);
 Status decode_ground(const Section& s, const std::string& name, std::vector<Vec2f>& out);
 
 // How frame data is quantized: x = origin_x + units * step (y alike), n/n0 = units *
-// density_step, speed = units * speed_step.
+// density_step, vx = units * velocity_step (vy alike).
 struct Quantizer {
   double origin_x = 0, origin_y = 0;
   double step = 1;
   double density_step = kDensityStep;
-  double speed_step = kSpeedStep;
+  double velocity_step = kVelocityStep;
 };
 Quantizer choose_quantizer(const AssetData& data);
 

@@ -79,7 +79,7 @@ Result<FrameSections> encode_frames(const AssetData& data) {
   idx.f64(q.origin_y);
   idx.f64(q.step);
   idx.f64(q.density_step);
-  idx.f64(q.speed_step);
+  idx.f64(q.velocity_step);
   std::vector<std::byte> compressed;
   for (uint32_t c = 0; c < chunks; ++c) {
     const size_t first = size_t(c) * kFramesPerChunk;
@@ -134,7 +134,7 @@ Result<FrameIndex> parse_index(const Section& index, const Section& data, const 
   r.f64(q.origin_y, "origin_y");
   r.f64(q.step, "step");
   r.f64(q.density_step, "density_step");
-  r.f64(q.speed_step, "speed_step");
+  r.f64(q.velocity_step, "velocity_step");
   if (!r.ok()) return r.status();
   const auto bad = [&](uint64_t at, const std::string& what) {
     return Status(StatusCode::corrupt_data,
@@ -162,9 +162,9 @@ Result<FrameIndex> parse_index(const Section& index, const Section& data, const 
     return bad(16, "quantization origin is not a finite number within +-1e30");
   if (!(q.step > 0) || !(q.step <= kMaxStep))
     return bad(32, "quantization step is not a number in (0, 1e22]");
-  if (!(q.density_step > 0) || !(q.density_step <= 1) || !(q.speed_step > 0) ||
-      !(q.speed_step <= 1))
-    return bad(40, "density or speed step is not a number in (0, 1]");
+  if (!(q.density_step > 0) || !(q.density_step <= 1) || !(q.velocity_step > 0) ||
+      !(q.velocity_step <= 1))
+    return bad(40, "density or velocity step is not a number in (0, 1]");
 
   fi.chunks.resize(info.chunk_count);
   uint64_t frames_left = info.frame_count;

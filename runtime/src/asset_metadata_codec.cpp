@@ -31,6 +31,7 @@ std::vector<std::byte> encode_metadata(const AssetMetadata& m) {
   w.f32(m.domain_max.y);
   w.f64(m.wavemaker_period);
   w.f64(m.wave_height);
+  w.f64(m.still_water_level);
   w.u32(m.loop_start);
   w.u32(m.loop_end);
   w.f64(m.seam_error_max);
@@ -54,6 +55,7 @@ Status decode_metadata(const Section& s, uint16_t minor, const std::string& name
   r.f32(m.domain_max.y, "domain_max.y");
   r.f64(m.wavemaker_period, "wavemaker_period");
   r.f64(m.wave_height, "wave_height");
+  r.f64(m.still_water_level, "still_water_level");
   r.u32(m.loop_start, "loop_start");
   r.u32(m.loop_end, "loop_end");
   r.f64(m.seam_error_max, "seam_error_max");
@@ -62,7 +64,7 @@ Status decode_metadata(const Section& s, uint16_t minor, const std::string& name
   r.str(m.bake_settings, "bake_settings");
   r.str(m.tool_version, "tool_version");
   if (!r.ok()) return r.status();
-  // A later minor version may append fields; version 1.0 itself has none after these.
+  // A later minor version may append fields; version 2.0 itself has none after these.
   if (r.remaining() != 0 && minor <= kVersionMinor)
     return Status(StatusCode::corrupt_data,
                   section_where(name, "META") + " at byte " + std::to_string(r.absolute()) + ": " +

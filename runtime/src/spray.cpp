@@ -36,8 +36,9 @@ uint32_t spray_sprites_for_speed(const SpraySettings& s, float speed) {
   return uint32_t(std::min<double>(s.max_sprites_per_particle, 1.0 + std::min(extra, 1e6)));
 }
 
-Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, uint32_t lines, size_t max_splash,
-                                        uint64_t seed, double tick_seconds, double time_scale) {
+Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, uint32_t lines,
+                                        size_t max_splash, uint64_t seed, double tick_seconds,
+                                        double time_scale) {
   if (Status st = validate_spray_settings(settings); !st.ok()) return st;
   try {
     SpraySystem s;
@@ -49,7 +50,8 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, uint32_t 
     s.thresholds_.resize(lines);
     for (uint32_t k = 0; k < lines; ++k) {
       const double u = detail::unit_double(detail::hash64(seed, k, 0x7468726573ull));  // "thres"
-      s.thresholds_[k] = float(settings.threshold_min + u * (settings.threshold_max - settings.threshold_min));
+      s.thresholds_[k] =
+          float(settings.threshold_min + u * (settings.threshold_max - settings.threshold_min));
     }
     s.emitters_.resize(2 * size_t(lines) * max_splash);
     s.side_.assign(lines, 0);
@@ -78,10 +80,13 @@ uint32_t SpraySystem::update_line(uint32_t line, FrameView frame, uint64_t tick,
       e = old[o++];
     } else {
       const uint64_t bits = detail::hash64(seed_, line, p.id, tick);
-      const double life_s = settings_.lifespan_min + detail::unit_double(bits) *
-                                                         double(settings_.lifespan_max - settings_.lifespan_min);
-      e = {p.id, spray_sprites_for_speed(settings_, p.speed), tick,
-           std::max<uint64_t>(1, uint64_t(std::llround(life_s * time_scale_ / tick_seconds_))), bits, index};
+      const double life_s =
+          settings_.lifespan_min +
+          detail::unit_double(bits) * double(settings_.lifespan_max - settings_.lifespan_min);
+      e = {
+          p.id, spray_sprites_for_speed(settings_, p.speed()),
+          tick, std::max<uint64_t>(1, uint64_t(std::llround(life_s * time_scale_ / tick_seconds_))),
+          bits, index};
     }
     e.particle = index;
     sprites += tick - e.birth_tick < e.life_ticks ? e.sprites : 1;
@@ -101,7 +106,8 @@ void SpraySystem::emit_line(uint32_t line, FrameView frame, uint64_t tick, float
   // update_line saw this frame and noted where each emitter's source is in it.
   for (uint32_t o = 0; o < count; ++o) {
     const Emitter& em = e[o];
-    if (em.particle >= frame.splash.size() || frame.splash[em.particle].id != em.id) continue;  // another frame
+    if (em.particle >= frame.splash.size() || frame.splash[em.particle].id != em.id)
+      continue;  // another frame
     const SplashParticle& p = frame.splash[em.particle];
     const uint64_t age = tick - em.birth_tick;
     const float x = p.x * scale, y = p.y * scale;
@@ -122,7 +128,7 @@ void SpraySystem::emit_line(uint32_t line, FrameView frame, uint64_t tick, float
       const float oz = float(uint32_t(h >> 1) & 0x1fffffu) * kUnit - 0.5f;
       const float r = spread * (0.5f + life);
       *out++ = {x + ox * r, y + oy * r, z + oz * r, size * (1.0f - 0.5f * life),
-                c[0], c[1], c[2], c[3] * (1.0f - life)};
+                c[0],       c[1],       c[2],       c[3] * (1.0f - life)};
     }
   }
 }

@@ -38,6 +38,12 @@ if(TARGET breakwave-bake)
     set_tests_properties(asset.info.${file} PROPERTIES FIXTURES_REQUIRED asset_info_files
       LABELS unit)
   endforeach()
+  # A version-1 file: refused with the hint to rebake, naming the file.
+  add_test(NAME asset.info.version_one COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bake>;info;${PROJECT_SOURCE_DIR}/tests/asset/data/small-v1.0.bwave"
+    "-DEXPECT=small-v1.0.bwave: version 1 asset: rebake with this tool"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_one_line_failure.cmake)
+  set_tests_properties(asset.info.version_one PROPERTIES LABELS unit)
 endif()
 
 if(BREAKWAVE_BUILD_BENCHMARKS)

@@ -138,15 +138,15 @@ TEST(AssetCorruption, WrongMagic) {
 
 TEST(AssetCorruption, FutureMajorVersionIsUnsupported) {
   std::vector<std::byte> bytes = small_bytes();
-  bytes[8] = std::byte(2);  // major 2; deliberately without fixing the checksum
+  bytes[8] = std::byte(3);  // major 3; deliberately without fixing the checksum
   const Status s = load(bytes);
   EXPECT_EQ(s.code(), StatusCode::unsupported);
-  EXPECT_TRUE(contains(s.message(), "version 2.0")) << s.message();
+  EXPECT_TRUE(contains(s.message(), "version 3.0")) << s.message();
 }
 
 TEST(AssetCorruption, NewerMinorVersionStillLoads) {
   std::vector<std::byte> bytes = small_bytes();
-  bytes[10] = std::byte(3);  // 1.3: same layout, maybe more optional data
+  bytes[10] = std::byte(3);  // 2.3: same layout, maybe more optional data
   const uint32_t table_end = af::kHeaderSize + 4 * af::kSectionEntrySize;
   uint32_t crc = af::crc32(std::span(bytes).subspan(0, af::kHeaderChecksumAt));
   crc = af::crc32(std::span(bytes).subspan(af::kHeaderSize, table_end - af::kHeaderSize), crc);

@@ -58,7 +58,8 @@ void expect_round_trip(const AssetData& d) {
       expect_near_q(v.splash[i].y, want.splash[i].y, step, "splash y");
       expect_near_q(v.splash[i].density_ratio, want.splash[i].density_ratio,
                     asset_format::kDensityStep, "density ratio");
-      expect_near_q(v.splash[i].speed, want.splash[i].speed, asset_format::kSpeedStep, "speed");
+      expect_near_q(v.splash[i].vx, want.splash[i].vx, asset_format::kVelocityStep, "vx");
+      expect_near_q(v.splash[i].vy, want.splash[i].vy, asset_format::kVelocityStep, "vy");
     }
   }
 }
@@ -115,7 +116,7 @@ TEST(AssetRoundTrip, SameInputGivesSameBytes) {
   ASSERT_TRUE(a.ok() && b.ok());
   EXPECT_EQ(a.value(), b.value());
   AssetData changed = d;
-  changed.frames[39].splash[0].speed += 1.0f;
+  changed.frames[39].splash[0].vx += 1.0f;
   Result<std::vector<std::byte>> c = encode_asset(changed);
   ASSERT_TRUE(c.ok());
   EXPECT_NE(a.value(), c.value());

@@ -28,6 +28,7 @@ AssetMetadata flume_metadata(uint32_t frames) {
   m.domain_max = {3.0f, 0.6f};
   m.wavemaker_period = 1.2;
   m.wave_height = 0.12;
+  m.still_water_level = 0.3;
   m.loop_start = 120;
   m.loop_end = 120 + frames;
   m.seam_error_max = 0.0021;
@@ -77,7 +78,8 @@ AssetData make_synthetic_asset(const SyntheticAssetSpec& spec) {
       p.y = float(0.42 + vy * age - 4.905 * age * age);
       // n/n0 falls as the droplet leaves the water, with MPS-like neighbour-count noise.
       p.density_ratio = float(0.9 - 0.5 * age / (dt * life) + 0.04 * (rng.uniform() - 0.5));
-      p.speed = float(std::hypot(vx, vy - 9.81 * age));
+      p.vx = float(vx);
+      p.vy = float(vy - 9.81 * age);
     }
     std::sort(fr.splash.begin(), fr.splash.end(),
               [](const SplashParticle& a, const SplashParticle& b) { return a.id < b.id; });

@@ -82,6 +82,12 @@ TEST(BakeJob, WriteAndLoadRoundTrip) {
   EXPECT_LE(periods, 2.0 + 1e-9);
   EXPECT_EQ(data.meta.scene_name, "tiny");
   EXPECT_DOUBLE_EQ(data.meta.particle_spacing, 0.04);
+  EXPECT_DOUBLE_EQ(data.meta.still_water_level, 0.2);  // tiny.toml's water box at the paddle
+  // Splash candidates carry the particle's velocity (format version 2), not only its speed.
+  bool any_moving = false;
+  for (const AssetFrame& f : data.frames)
+    for (const SplashParticle& p : f.splash) any_moving |= p.vx != 0 || p.vy != 0;
+  EXPECT_TRUE(any_moving || r.mean_splash == 0);
   EXPECT_NE(data.meta.bake_settings.find("[wavemaker]"), std::string::npos);
   EXPECT_GE(data.ground_profile.size(), 3u);
   EXPECT_GT(r.steps, 100);

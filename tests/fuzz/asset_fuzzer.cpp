@@ -61,7 +61,7 @@ std::vector<std::byte> wrap_chunk(const uint8_t* payload, size_t size, uint32_t 
   w.f64(-2.0);
   w.f64(0.001);
   w.f64(af::kDensityStep);
-  w.f64(af::kSpeedStep);
+  w.f64(af::kVelocityStep);
   w.u32(frames);
   w.u64(0);
   w.u64(zn);

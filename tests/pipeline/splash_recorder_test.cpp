@@ -28,8 +28,8 @@ TEST(Splash, SelectsFluidOutsideTheBodyBelowTheLimitSortedById) {
   std::vector<SplashParticle> out;
   ASSERT_TRUE(select_splash(f, {}, body, out).ok());
   ASSERT_EQ(out.size(), 2u);
-  EXPECT_EQ(out[0], (SplashParticle{10, 5, 6, 0.799f, 1}));
-  EXPECT_EQ(out[1], (SplashParticle{30, 1, 2, 0.5f, 5}));
+  EXPECT_EQ(out[0], (SplashParticle{10, 5, 6, 0.799f, -1, 0}));
+  EXPECT_EQ(out[1], (SplashParticle{30, 1, 2, 0.5f, 3, 4}));
 
   SplashSettings strict;
   strict.max_density_ratio = 0.6f;
@@ -172,7 +172,7 @@ TEST(Recorder, StoresFramesAtTheInterval) {
     EXPECT_DOUBLE_EQ(r.frames[k].wavemaker_phase, 2.0 * r.frames[k].time);
     EXPECT_FALSE(r.frames[k].outline.empty());
     ASSERT_EQ(r.frames[k].splash.size(), 1u);   // the spray particle, not the bulk
-    EXPECT_FLOAT_EQ(r.frames[k].splash[0].speed, 2.0f);
+    EXPECT_FLOAT_EQ(r.frames[k].splash[0].speed(), 2.0f);
   }
   EXPECT_TRUE(r.particles.empty());  // raw frames only on request
   // The block drifts right: so does its outline.

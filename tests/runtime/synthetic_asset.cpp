@@ -25,6 +25,7 @@ AssetData make_synthetic_asset_data(const SyntheticAssetSpec& spec) {
   d.meta.domain_max = {kLength, 1.0f};
   d.meta.wavemaker_period = 2.0;
   d.meta.wave_height = kHeight;
+  d.meta.still_water_level = kBase;
   d.meta.loop_start = 100;
   d.meta.loop_end = 100 + spec.frames;
   d.meta.tool_version = "synthetic";
@@ -59,7 +60,8 @@ AssetData make_synthetic_asset_data(const SyntheticAssetSpec& spec) {
       fr.outline.push_back({x, kBase + (face_top - kBase) * std::exp(-s * s)});
     }
     // Splash candidates near the crest; ids are stable along the segment.
-    const uint32_t count = uint32_t(float(spec.max_splash) * (0.35f + 0.65f * std::max(lip, 0.3f * phase)));
+    const uint32_t count =
+        uint32_t(float(spec.max_splash) * (0.35f + 0.65f * std::max(lip, 0.3f * phase)));
     const uint32_t first = f / 2;
     for (uint32_t i = first; i < first + count; ++i) {
       const float a = float(i);
@@ -70,7 +72,9 @@ AssetData make_synthetic_asset_data(const SyntheticAssetSpec& spec) {
       const float fr1 = a * 0.618034f + float(f) * 0.013f;
       p.density_ratio = 0.7f + 0.3f * (fr1 - std::floor(fr1));
       const float fr2 = a * 0.371f;
-      p.speed = 0.5f + 3.0f * (fr2 - std::floor(fr2));
+      const float speed = 0.5f + 3.0f * (fr2 - std::floor(fr2));
+      p.vx = 0.8f * speed;  // forward and up, as a thrown droplet
+      p.vy = 0.6f * speed;
       fr.splash.push_back(p);
     }
   }

@@ -1,5 +1,6 @@
 // run_bake (bake_job.hpp): drives the solver, the recorder, the loop finder and the asset
 // builder, timing each phase.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -14,6 +15,20 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The still-water level [m]: the top of the initial water at the paddle side, i.e. of the
+// water boxes that hold the paddle face at rest (or, without a wavemaker, the leftmost
+// water). That is the level the waves travel on before they shoal; 0 without water.
+double still_water_level(const Scene& scene) {
+  if (scene.fluid.empty()) return 0.0;
+  double x = scene.fluid.front().x_min;
+  for (const Box& b : scene.fluid) x = std::min(x, b.x_min);
+  if (scene.wavemaker) x = std::max(x, scene.wavemaker->x);
+  double top = 0.0;
+  for (const Box& b : scene.fluid)
+    if (b.x_min <= x && x <= b.x_max) top = std::max(top, b.y_max);
+  return top;
+}
 
 // The MPS solver seen as a particle source for the recorder.
 class SolverSource final : public ParticleSource {
@@ -133,6 +148,7 @@ Result<BakeOutput> run_bake(const Scene& scene, const BakeSettings& settings,
   meta.domain_min = {0.0f, 0.0f};
   meta.domain_max = {static_cast<float>(scene.tank.width), static_cast<float>(scene.tank.height)};
   meta.wavemaker_period = period;
+  meta.still_water_level = still_water_level(scene);
   meta.bake_settings = settings.bake_settings;
   const std::vector<Vec2f> ground = scene_ground_profile(scene);
   auto asset = build_asset(recorder.recording(), report.loop, ground, std::move(meta));

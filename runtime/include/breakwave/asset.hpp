@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -23,42 +24,46 @@ struct Vec2f {
 
 // A particle that may become spray (its n/n0 is below the largest threshold the runtime uses).
 struct SplashParticle {
-  uint32_t id = 0;           // stable across frames of the segment
-  float x = 0, y = 0;        // position [m]
-  float density_ratio = 0;   // n / n0
-  float speed = 0;           // |v| [m/s]
+  uint32_t id = 0;                                    // stable across frames of the segment
+  float x = 0, y = 0;                                 // position [m]
+  float density_ratio = 0;                            // n / n0
+  float vx = 0, vy = 0;                               // velocity [m/s] (format version 2)
+  float speed() const { return std::hypot(vx, vy); }  // |v| [m/s]
   friend bool operator==(const SplashParticle&, const SplashParticle&) = default;
 };
 
 struct AssetMetadata {
   std::string scene_name;
-  std::string units = "m";         // lengths in metres, times in seconds
-  double particle_spacing = 0;     // l0 [m]
-  double frame_interval = 0;       // time between stored frames [s]
-  Vec2f domain_min, domain_max;    // extents of the simulated flume [m]
-  double wavemaker_period = 0;     // [s]; 0 when the scene has no wavemaker
-  double wave_height = 0;          // representative wave height [m], for relative errors
-  uint32_t loop_start = 0;         // sa: index of the first stored frame in the recording
-  uint32_t loop_end = 0;           // sb: index one past the segment in the recording
-  double seam_error_max = 0;       // max outline jump at the wrap [m]
-  double seam_error_rms = 0;       // RMS outline jump at the wrap [m]
-  double frame_motion_rms = 0;     // typical RMS outline motion between stored frames [m]
-  std::string bake_settings;       // the scene and settings as TOML text
-  std::string tool_version;        // breakwave version that baked it
+  std::string units = "m";       // lengths in metres, times in seconds
+  double particle_spacing = 0;   // l0 [m]
+  double frame_interval = 0;     // time between stored frames [s]
+  Vec2f domain_min, domain_max;  // extents of the simulated flume [m]
+  double wavemaker_period = 0;   // [s]; 0 when the scene has no wavemaker
+  double wave_height = 0;        // representative wave height [m], for relative errors
+  // Height [m] of the still water surface in the asset's y (the top of the initial water at
+  // the paddle side of the flume; format version 2). A game's ocean around the wave sits here.
+  double still_water_level = 0;
+  uint32_t loop_start = 0;      // sa: index of the first stored frame in the recording
+  uint32_t loop_end = 0;        // sb: index one past the segment in the recording
+  double seam_error_max = 0;    // max outline jump at the wrap [m]
+  double seam_error_rms = 0;    // RMS outline jump at the wrap [m]
+  double frame_motion_rms = 0;  // typical RMS outline motion between stored frames [m]
+  std::string bake_settings;    // the scene and settings as TOML text
+  std::string tool_version;     // breakwave version that baked it
   friend bool operator==(const AssetMetadata&, const AssetMetadata&) = default;
 };
 
 // One stored frame of the loop segment.
 struct AssetFrame {
-  std::vector<Vec2f> outline;             // top outline, paddle to shore; may overturn
-  std::vector<SplashParticle> splash;     // splash candidates, sorted by id
+  std::vector<Vec2f> outline;          // top outline, paddle to shore; may overturn
+  std::vector<SplashParticle> splash;  // splash candidates, sorted by id
   friend bool operator==(const AssetFrame&, const AssetFrame&) = default;
 };
 
 struct AssetData {
   AssetMetadata meta;
-  std::vector<Vec2f> ground_profile;      // static ground / wall polyline
-  std::vector<AssetFrame> frames;         // frames of the loop segment, in order
+  std::vector<Vec2f> ground_profile;  // static ground / wall polyline
+  std::vector<AssetFrame> frames;     // frames of the loop segment, in order
   friend bool operator==(const AssetData&, const AssetData&) = default;
 };
 
@@ -101,7 +106,7 @@ class Asset {
 // loop_start <= loop_end, domain_min <= domain_max. Asset::from_data and the writer use it.
 Status validate_asset_data(const AssetData& data);
 
-// Serialises `data` as .bwave version 1. Identical input gives identical bytes.
+// Serialises `data` as .bwave version 2. Identical input gives identical bytes.
 Result<std::vector<std::byte>> encode_asset(const AssetData& data);
 // Writes atomically: a temp file beside `path`, fsync, then rename. On any failure the
 // old file at `path` is untouched and no temp file is left behind.
@@ -110,11 +115,11 @@ Status write_asset_file(const AssetData& data, const std::string& path);
 // How a .bwave image is laid out, for tools such as `breakwave-bake info`. Checks the
 // container and the frame index (not the frame contents; load_memory does that).
 struct AssetSectionInfo {
-  std::string kind;        // "META", "GRND", "FIDX", "FDAT", or an unknown kind
-  uint64_t offset = 0;     // [bytes] from the start of the file
-  uint64_t size = 0;       // [bytes]
-  bool required = false;   // a reader that does not know it must refuse the file
-  bool known = false;      // this reader understands it
+  std::string kind;       // "META", "GRND", "FIDX", "FDAT", or an unknown kind
+  uint64_t offset = 0;    // [bytes] from the start of the file
+  uint64_t size = 0;      // [bytes]
+  bool required = false;  // a reader that does not know it must refuse the file
+  bool known = false;     // this reader understands it
 };
 struct AssetFileLayout {
   uint16_t version_major = 0, version_minor = 0;
