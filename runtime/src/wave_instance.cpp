@@ -159,7 +159,7 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
         longest_edge = std::max(longest_edge, std::hypot(m.points[i].x - m.points[i - 1].x, m.points[i].y - m.points[i - 1].y));
     m.smoothing_margin = settings.smoothing.weight * float(settings.smoothing.passes) * longest_edge;
     m.offshore_extent = std::max(std::abs(m.loop_box.x0), std::abs(m.loop_box.x1));
-    m.still_water = asset_still_water_level(*m.asset) * m.scale;
+    m.still_water = float(meta.still_water_level) * m.scale;
     m.frame_seconds = float(meta.frame_interval * time_scale);
     // Indices are 32-bit: every vertex and index of a frame must be addressable.
     if (double(settings.lines) * double(m.max_vertices) * 6.0 > double(UINT32_MAX))

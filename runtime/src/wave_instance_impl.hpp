@@ -40,8 +40,6 @@ struct LineFrame {
   float world_z(float x) const { return oz + x * nz; }
 };
 
-// The flume y of still water [m, asset units] (still_water.cpp).
-float asset_still_water_level(const Asset& asset);
 
 // Stage numbering of a build (see BuildPlan): fixed stages around the smoothing passes.
 struct StageLayout {
