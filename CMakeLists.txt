@@ -24,7 +24,6 @@ if(BREAKWAVE_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-find_package(glm REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd)
 

@@ -1,4 +1,5 @@
 # breakwave::engine: optional GPU layer (OpenGL 3.3 core, SDL2 window or headless EGL).
+find_package(glm REQUIRED)
 find_package(SDL2 REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(CLI11 REQUIRED)
@@ -19,11 +20,11 @@ set_target_properties(breakwave_engine PROPERTIES OUTPUT_NAME breakwave_engine E
 target_include_directories(breakwave_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(breakwave_engine PUBLIC breakwave::runtime SDL2::SDL2 OpenGL::OpenGL OpenGL::EGL)
+target_link_libraries(breakwave_engine PUBLIC breakwave::runtime glm::glm SDL2::SDL2 OpenGL::OpenGL OpenGL::EGL)
 breakwave_warnings(breakwave_engine)
 
 # The tools' frame source (an asset file or the synthetic asset), shared by play and bench.
-add_library(breakwave_tool_support STATIC tools/wave_source.cpp tools/tool_options.cpp)
+add_library(breakwave_tool_support STATIC tools/wave_source.cpp tools/tool_options.cpp tools/coast_scene.cpp)
 target_link_libraries(breakwave_tool_support PUBLIC breakwave::engine CLI11::CLI11)
 breakwave_warnings(breakwave_tool_support)
 

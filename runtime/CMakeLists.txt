@@ -1,4 +1,4 @@
-# breakwave::runtime: what a game links. glm + zstd only; no bake, no engine.
+# breakwave::runtime: what a game links. zstd only; no bake, no engine.
 file(GLOB BREAKWAVE_RUNTIME_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(breakwave_runtime ${BREAKWAVE_RUNTIME_SOURCES})
 add_library(breakwave::runtime ALIAS breakwave_runtime)
@@ -6,8 +6,9 @@ set_target_properties(breakwave_runtime PROPERTIES OUTPUT_NAME breakwave_runtime
 target_include_directories(breakwave_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(breakwave_runtime PUBLIC glm::glm PRIVATE PkgConfig::ZSTD)
-target_compile_definitions(breakwave_runtime PUBLIC BREAKWAVE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(breakwave_runtime PRIVATE PkgConfig::ZSTD)
+# The version macro is for this tree's tools and libraries only, not the installed package's users.
+target_compile_definitions(breakwave_runtime PUBLIC $<BUILD_INTERFACE:BREAKWAVE_VERSION="${PROJECT_VERSION}">)
 breakwave_warnings(breakwave_runtime)
 # The runtime's internal headers (runtime/src), for white-box tests only: not installed.
 add_library(breakwave_runtime_internals INTERFACE)

@@ -8,7 +8,7 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 if(NOT TARGET breakwave::engine)
-  find_package(breakwave REQUIRED)
+  find_package(breakwave REQUIRED COMPONENTS runtime engine)
 endif()
 
 add_executable(breakwave-embedding-example main.cpp)

@@ -6,6 +6,6 @@ endif()
 string(REPLACE ";" "|" consumer_projects_arg "${consumer_projects}")  # "|": survives -D
 add_test(NAME install.find_package_consumer COMMAND ${CMAKE_COMMAND}
   -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/work
-  "-DPROJECTS=${consumer_projects_arg}"
+  "-DPROJECTS=${consumer_projects_arg}" -DRUNTIME_PROJECT=${CMAKE_CURRENT_SOURCE_DIR}/runtime_consumer
   -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES LABELS integration TIMEOUT 600)

@@ -2,9 +2,12 @@
 // executable is counted.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <new>
+#include <vector>
 
 #include "breakwave/wave_instance.hpp"
 #include "instance_helpers.hpp"
@@ -60,6 +63,33 @@ TEST(Allocation, SteadyStateAdvanceAndBuildAllocateNothing) {
     EXPECT_EQ(g_allocations.load() - before, 0u) << (cull ? "with thinning" : "all lines");
     EXPECT_GT(g.stats.sprites, 0u);
   }
+}
+
+// Along a coast with the edge taper: builds, water queries and bounds allocate nothing.
+TEST(Allocation, PlacedBuildsAndWaterQueriesAllocateNothing) {
+  auto w = testing::make_instance(testing::make_synthetic_asset(), default_wave_settings());
+  ASSERT_TRUE(w);
+  WavePlacement p;
+  p.coast = {{0, 0}, {0.5f, 3.0f}, {1.5f, 6.0f}};
+  p.taper = {0.3f, 0.3f};
+  ASSERT_TRUE(w->set_placement(p).ok());  // allocates (once)
+  FrameGeometry g;
+  ASSERT_TRUE(w->build(View{}, g).ok());
+  std::vector<std::array<float, 2>> xz(256);
+  for (size_t i = 0; i < xz.size(); ++i) xz[i] = {0.02f * float(i), 0.01f * float(i)};
+  std::vector<float> h(xz.size());
+  std::vector<WaterSample> samples(xz.size());
+  const uint64_t before = g_allocations.load();
+  float sum = 0;
+  for (int f = 0; f < 120; ++f) {
+    ASSERT_TRUE(w->advance(1.0 / 60).ok());
+    ASSERT_TRUE(w->build(View{}, g).ok());
+    ASSERT_TRUE(w->water_heights(xz, h).ok());
+    ASSERT_TRUE(w->sample_water(xz, samples).ok());
+    sum += w->water_height(1.0f, 1.0f).value() + w->frame_bounds().hi[1] + w->loop_bounds().lo[1];
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0u);
+  EXPECT_TRUE(std::isfinite(sum));
 }
 
 // build_parallel starts its pool on the first call; later calls with the same thread count
