@@ -27,7 +27,7 @@ int main() {
   if (!wave.ok()) return std::fprintf(stderr, "consumer: %s\n", wave.status().message().c_str()), 1;
   breakwave::WavePlacement place;
   place.position = {100.0f, 0.0f, 50.0f};
-  place.coast = {{0.0f, 0.0f}, {0.2f, 0.4f}, {0.6f, 0.8f}};
+  place.coast = {{0.0f, 0.0f}, {0.05f, 1.0f}, {0.2f, 1.99f}};  // an arc of radius 10 m
   if (auto s = wave.value()->set_placement(place); !s.ok())
     return std::fprintf(stderr, "consumer: %s\n", s.message().c_str()), 1;
   wave.value()->advance(0.5);
