@@ -161,13 +161,13 @@ void tile_same_frame(uint32_t n, uint32_t base_a, uint32_t base_b, uint32_t* tri
 
 }  // namespace
 
-void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out) {
+void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w) {
   const TilingOptions options{settings.tiling_weights, true};
   for (uint32_t s = begin; s < end; ++s) {
     const uint32_t b = strip_first[s];
     const uint32_t fa = sampler.frame(built[b]), fb = sampler.frame(built[b + 1]);
     const std::span<const Vec2f> a = outline(fa), c = outline(fb);
-    uint32_t* tri = out.indices.data() + size_t(3) * tri_base[s];
+    uint32_t* tri = out_indices + size_t(3) * tri_base[s];
     if (a.empty() || c.empty()) continue;  // no triangles, no neighbours across
     if (fa == fb) {  // vertex i is vertex i's neighbour
       tile_same_frame(uint32_t(a.size()), vbase[b], vbase[b + 1], tri);
@@ -179,7 +179,7 @@ void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker:
       // The vertices of a strip's two lines are contiguous, so one offset moves the whole copy;
       // the links are relative to the lines, so they are shared, not copied.
       const uint32_t cb = strip_first[e.strip], delta = vbase[b] - vbase[cb];
-      const uint32_t* from = out.indices.data() + size_t(3) * tri_base[e.strip];
+      const uint32_t* from = out_indices + size_t(3) * tri_base[e.strip];
       for (uint32_t i = 0, n = 3 * (tri_base[s + 1] - tri_base[s]); i < n; ++i) tri[i] = from[i] + delta;
       next_link[b] = next_link[cb];
       prev_link[b + 1] = prev_link[cb + 1];
@@ -262,13 +262,13 @@ void WaveInstance::run_stage(uint32_t stage, uint32_t begin, uint32_t end, Build
   const auto clamp_to = [&](uint32_t items) { end = std::min(end, items); };
   if (stage == L.tiling()) {
     clamp_to(m.strip_count);
-    m.stage_tiling(begin, end, w, out);
+    m.stage_tiling(begin, end, w);
   } else if (stage >= L.smoothing(0) && stage < L.smoothing(L.passes)) {
     clamp_to(m.built_count);
     m.stage_smoothing(stage - L.smoothing(0), begin, end, w);
   } else if (stage == L.normals()) {
     clamp_to(m.built_count);
-    m.stage_normals(begin, end, w, out);
+    m.stage_normals(begin, end, w);
   } else if (stage == L.spray_update()) {
     clamp_to(m.built_count);
     m.stage_spray_update(begin, end);

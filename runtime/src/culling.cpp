@@ -111,14 +111,18 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
 
   try {
     // First use: reserve the most any frame can need, so later frames never allocate.
-    const size_t max_v = size_t(n) * m.max_vertices;
-    const size_t max_t = size_t(n > 1 ? n - 1 : 0) * 2 * (m.max_vertices ? m.max_vertices - 1 : 0);
-    if (out.vertices.capacity() < max_v) out.vertices.reserve(max_v);
-    if (out.indices.capacity() < 3 * max_t) out.indices.reserve(3 * max_t);
-    const size_t max_s = m.settings.spray.enabled ? m.settings.spray.max_sprites : 0;
-    if (out.sprites.capacity() < max_s) out.sprites.reserve(max_s);
-    out.vertices.resize(m.vbase[m.built_count]);
-    out.indices.resize(size_t(3) * m.tri_base[m.strip_count]);
+    const FrameCounts most = output_bounds();
+    if (out.sprites.capacity() < most.sprites) out.sprites.reserve(most.sprites);
+    if (m.spans) {  // build_into: vertices and indices go straight into the caller's spans
+      m.out_vertices = m.spans->vertices.data(), m.out_indices = m.spans->indices.data();
+      m.out_velocities = m.spans->velocities.empty() ? nullptr : m.spans->velocities.data();
+    } else {
+      if (out.vertices.capacity() < most.vertices) out.vertices.reserve(most.vertices);
+      if (out.indices.capacity() < most.indices) out.indices.reserve(most.indices);
+      out.vertices.resize(m.vbase[m.built_count]);
+      out.indices.resize(size_t(3) * m.tri_base[m.strip_count]);
+      m.out_vertices = out.vertices.data(), m.out_indices = out.indices.data(), m.out_velocities = nullptr;
+    }
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "out of memory sizing the frame geometry");
   }
@@ -150,8 +154,8 @@ Status WaveInstance::end_build(FrameGeometry& out) {
   FrameStats& st = out.stats;
   st.lines_total = m.settings.lines;
   st.lines_built = m.built_count;
-  st.vertices = uint32_t(out.vertices.size());
-  st.triangles = uint32_t(out.indices.size() / 3);
+  st.vertices = m.vbase[m.built_count];
+  st.triangles = m.tri_base[m.strip_count];
   st.sprites = uint32_t(out.sprites.size());
   if (m.placed) m.sprites_to_world(out);
   st.advance_ms = m.last_advance_ms;

@@ -45,7 +45,7 @@ void place_line(const LineFrame& l, const float* __restrict x, uint32_t n, float
 
 }  // namespace
 
-void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out) {
+void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w) {
   const uint32_t lvl = stages.passes;
   float* __restrict cx = w.line_scratch.data();
   float* __restrict cy = cx + max_vertices;
@@ -86,14 +86,23 @@ void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker
     if (n > 1) normal(n - 1, n - 2, n - 1);
     interior_normals(x, y, cx, cy, cz, n, nx, ny, nz);
     const float* foam_of = foam.data() + line_offset(b);
-    SurfaceVertex* v = out.vertices.data() + vbase[b];
+    SurfaceVertex* v = out_vertices + vbase[b];
     if (!placed) {
       for (uint32_t i = 0; i < n; ++i) v[i] = {x[i], y[i], z, nx[i], ny[i], nz[i], foam_of[i]};
-      continue;
+    } else {
+      place_line(line_world[built[b]], x, n, nx, ny, nz, cx, cy);  // the across terms are spent
+      for (uint32_t i = 0; i < n; ++i)
+        v[i] = {cx[i], y[i] + world_y, cy[i], nx[i], ny[i], nz[i], foam_of[i]};
     }
-    place_line(line_world[built[b]], x, n, nx, ny, nz, cx, cy);  // the across terms are spent
-    for (uint32_t i = 0; i < n; ++i)
-      v[i] = {cx[i], y[i] + world_y, cy[i], nx[i], ny[i], nz[i], foam_of[i]};
+    if (!out_velocities) continue;
+    // The kinematic condition: the water's velocity normal to a surface y = h is h_t n_y n.
+    std::array<float, 3>* vel = out_velocities + vbase[b];
+    const uint32_t f = sampler.frame(built[b]);
+    const float wz = taper_z(built[b]), x0 = frame_box[f].x0;
+    for (uint32_t i = 0; i < n; ++i) {
+      const float s = height_rate(f, x[i]) * v[i].ny * wz * taper_x(x[i], x0);
+      vel[i] = {s * v[i].nx, s * v[i].ny, s * v[i].nz};
+    }
   }
 }
 

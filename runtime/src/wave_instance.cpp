@@ -268,6 +268,42 @@ Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32
   return st;
 }
 
+FrameCounts WaveInstance::output_bounds(const Asset& asset, const WaveSettings& s) {
+  const size_t n = s.lines, v = asset.max_outline_vertices();
+  return {n * v, 3 * (n > 1 ? n - 1 : 0) * 2 * (v ? v - 1 : 0), s.spray.enabled ? size_t(s.spray.max_sprites) : 0};
+}
+
+FrameCounts WaveInstance::output_bounds() const {
+  const Impl& m = *impl_;
+  const size_t n = m.settings.lines, v = m.max_vertices;
+  return {n * v, 3 * (n > 1 ? n - 1 : 0) * 2 * (v ? v - 1 : 0),
+          m.settings.spray.enabled ? size_t(m.settings.spray.max_sprites) : 0};
+}
+
+Status WaveInstance::build_into(const View& view, const FrameSpans& out, FrameCounts& written, FrameStats* stats) {
+  Impl& m = *impl_;
+  const FrameCounts most = output_bounds();
+  const auto check = [](const char* name, size_t have, size_t need) {
+    if (have >= need) return Status();
+    return Status(StatusCode::invalid_argument, std::string("build_into: ") + name + " holds " + std::to_string(have) +
+                                                    ", the bound (output_bounds) is " + std::to_string(need));
+  };
+  for (const Status& s : {check("vertices", out.vertices.size(), most.vertices),
+                          check("indices", out.indices.size(), most.indices),
+                          check("sprites", out.sprites.size(), most.sprites),
+                          check("velocities", out.velocities.empty() ? most.vertices : out.velocities.size(), most.vertices)})
+    if (!s.ok()) return s;
+  m.spans = &out;
+  const Status st = build(view, m.span_sprites);
+  m.spans = nullptr;
+  if (!st.ok()) return st;
+  const FrameGeometry& g = m.span_sprites;
+  std::copy(g.sprites.begin(), g.sprites.end(), out.sprites.begin());
+  written = {g.stats.vertices, size_t(3) * g.stats.triangles, g.sprites.size()};
+  if (stats) *stats = g.stats;
+  return {};
+}
+
 BuildWorker WaveInstance::make_worker() const {
   BuildWorker w;
   w.impl_->reserve(impl_->max_vertices);

@@ -127,6 +127,13 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> sprite_count, sprite_base;
   std::vector<uint32_t> last_frame;  // per line: the frame spray last saw (wrap detection)
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
+  // Where the stages write vertices and indices: `out`'s vectors, or build_into's spans (then
+  // `out` is span_sprites, which only collects the sprites).
+  SurfaceVertex* out_vertices = nullptr;
+  uint32_t* out_indices = nullptr;
+  std::array<float, 3>* out_velocities = nullptr;  // build_into's, or nullptr
+  const FrameSpans* spans = nullptr;               // during build_into
+  FrameGeometry span_sprites;
   bool building = false;
   uint64_t build_number = 0;  // counts begin_build calls; keys the workers' strip caches
   BuildWorker serial;
@@ -177,10 +184,12 @@ struct WaveInstance::Impl {
                    : LineXY{px.data() + vbase[b], py.data() + vbase[b]};
   }
 
-  void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
+  void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w);
   void link_nearest(uint32_t strip, const CrossEdge* edges, uint32_t count);
   void stage_smoothing(uint32_t pass, uint32_t begin, uint32_t end, BuildWorker::Impl& w);
-  void stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
+  void stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w);
+  // d/dt of the top of the water of stored frame f at flume x (to the next stored frame).
+  float height_rate(uint32_t frame, float x) const;
   void stage_spray_update(uint32_t begin, uint32_t end);
   void stage_spray_plan(FrameGeometry& out);
   void stage_spray_emit(uint32_t begin, uint32_t end, FrameGeometry& out);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <vector>
 
 #include "breakwave/wave_instance.hpp"
@@ -349,6 +350,56 @@ TEST(EdgeTaper, TheOpenEdgesMeetStillWater) {
   EXPECT_NEAR(w->water_height(1.5f, 0.0f, &on).value(), level, 1e-6f);
   EXPECT_TRUE(on);
   EXPECT_NEAR(w->water_height(x_first + 0.001f, 0.3f).value(), level, 1e-3f);
+}
+
+TEST(CallerBuffers, BuildIntoSpansMatchesBuildAndRefusesShortSpans) {
+  WaveSettings s = default_wave_settings();
+  s.lines = 48;
+  WavePlacement p = bay(15.0f, 2.0f);
+  p.taper = {0.2f, 0.3f};
+  auto a = advanced(s, 200, &p), b = advanced(s, 200, &p);
+  FrameGeometry g;
+  ASSERT_TRUE(a->build(View{}, g).ok());
+  const FrameCounts most = b->output_bounds();
+  const FrameCounts before_create = WaveInstance::output_bounds(*beach(), s);
+  EXPECT_GE(before_create.vertices, most.vertices);
+  EXPECT_GE(before_create.indices, most.indices);
+  EXPECT_EQ(before_create.sprites, most.sprites);
+  std::vector<SurfaceVertex> v(most.vertices);
+  std::vector<uint32_t> idx(most.indices, 7u);
+  std::vector<SpraySprite> sprites(most.sprites);
+  std::vector<std::array<float, 3>> vel(most.vertices);
+  // Too short: named, nothing written.
+  FrameCounts written;
+  FrameSpans short_indices{v, std::span<uint32_t>(idx).first(most.indices - 1), sprites, {}};
+  Status st = b->build_into(View{}, short_indices, written);
+  EXPECT_NE(st.message().find("indices holds"), std::string::npos) << st.message();
+  EXPECT_TRUE(std::all_of(idx.begin(), idx.end(), [](uint32_t i) { return i == 7u; }));
+  st = b->build_into(View{}, FrameSpans{v, idx, sprites, std::span(vel).first(3)}, written);
+  EXPECT_NE(st.message().find("velocities holds 3"), std::string::npos) << st.message();
+  // Exactly the bound: the same frame as build().
+  FrameStats stats;
+  ASSERT_TRUE(b->build_into(View{}, FrameSpans{v, idx, sprites, vel}, written, &stats).ok());
+  ASSERT_EQ(written.vertices, g.vertices.size());
+  ASSERT_EQ(written.indices, g.indices.size());
+  ASSERT_EQ(written.sprites, g.sprites.size());
+  EXPECT_EQ(stats.vertices, g.stats.vertices);
+  EXPECT_EQ(std::memcmp(v.data(), g.vertices.data(), g.vertices.size() * sizeof(SurfaceVertex)), 0);
+  EXPECT_TRUE(std::equal(g.indices.begin(), g.indices.end(), idx.begin()));
+  EXPECT_EQ(std::memcmp(sprites.data(), g.sprites.data(), g.sprites.size() * sizeof(SpraySprite)),
+            0);
+  // Velocities: normal to the surface, moving where the crest moves, still at the tapered ends.
+  int moving = 0;
+  for (size_t i = 0; i < written.vertices; ++i) {
+    const auto& u = vel[i];
+    ASSERT_TRUE(std::isfinite(u[0]) && std::isfinite(u[1]) && std::isfinite(u[2]));
+    const SurfaceVertex& q = v[i];
+    const float speed = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    ASSERT_NEAR(std::abs(u[0] * q.nx + u[1] * q.ny + u[2] * q.nz), speed, 1e-4f + 1e-3f * speed);
+    moving += speed > 1e-2f;
+  }
+  EXPECT_GT(moving, 10);
+  EXPECT_EQ(vel[0], (std::array<float, 3>{0, 0, 0}));  // line 0 lies at still water
 }
 
 }  // namespace

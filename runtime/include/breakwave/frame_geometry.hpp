@@ -2,7 +2,9 @@
 // The caller owns it and reuses it every frame; buffers grow only on first use.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace breakwave {
@@ -33,6 +35,20 @@ struct FrameStats {
   double smoothing_ms = 0;
   double normals_ms = 0;
   double spray_ms = 0;
+};
+
+// Caller-owned output of WaveInstance::build_into (e.g. mapped GPU memory), each at least
+// WaveInstance::output_bounds() long.
+struct FrameSpans {
+  std::span<SurfaceVertex> vertices;
+  std::span<uint32_t> indices;                 // triangle list, as FrameGeometry's
+  std::span<SpraySprite> sprites;
+  std::span<std::array<float, 3>> velocities;  // optional, one per vertex [m/s]; empty: none
+};
+
+// Vertex, index and sprite counts: a build's output, or the most any build can write.
+struct FrameCounts {
+  size_t vertices = 0, indices = 0, sprites = 0;
 };
 
 struct FrameGeometry {

@@ -74,6 +74,19 @@ class WaveInstance {
   // steady-state calls with the same count allocate nothing.
   Status build_parallel(const View& view, FrameGeometry& out, uint32_t threads);
 
+  // The same into caller spans (FrameSpans), each at least output_bounds() long, else an
+  // invalid_argument naming the span and nothing written. `written` gets the counts; the
+  // velocities, when given, are each vertex's velocity normal to the surface (the top of the
+  // water at its x moving between the line's stored frame and the next: approximate under a
+  // curl). All stages on the calling thread.
+  Status build_into(const View& view, const FrameSpans& out, FrameCounts& written,
+                    FrameStats* stats = nullptr);
+  // The most vertices, indices and sprites a build of this instance writes (meshoptimizer
+  // style); the static form needs only the asset and the settings (it ignores decimation,
+  // which only lowers the count).
+  FrameCounts output_bounds() const;
+  static FrameCounts output_bounds(const Asset& asset, const WaveSettings& settings);
+
   // Job interface (ozz-style): begin_build() culls, sizes `out` and returns the plan; then for
   // each stage s in order, run_stage(s, begin, end, worker) over [0, plan.items[s]) split in
   // any ranges on any threads (one worker each), all ranges of s done before s + 1; then
