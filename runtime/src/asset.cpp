@@ -56,6 +56,9 @@ Status validate_asset_data(const AssetData& d) {
       return bad(std::string("metadata.") + name + " (" + number_text(v) +
                  ") must be a finite number >= 0");
   // The bake stores exactly the recorded frames [loop_start, loop_end).
+  if (!std::isfinite(m.still_water_level))
+    return bad("metadata.still_water_level (" + number_text(m.still_water_level) +
+               ") must be a finite number");
   if (m.loop_end < m.loop_start || m.loop_end - m.loop_start != d.frames.size())
     return bad("metadata.loop_start (" + std::to_string(m.loop_start) + ") and loop_end (" +
                std::to_string(m.loop_end) + ") must span exactly the " +
@@ -90,7 +93,7 @@ Status validate_asset_data(const AssetData& d) {
     }
     for (const SplashParticle& s : d.frames[i].splash) {
       if (!std::isfinite(s.x) || !std::isfinite(s.y) || !std::isfinite(s.density_ratio) ||
-          !std::isfinite(s.speed))
+          !std::isfinite(s.vx) || !std::isfinite(s.vy))
         return bad(frame + "splash particle " + std::to_string(s.id) + " has a non-finite value");
       if (!box.contains({s.x, s.y}))
         return bad(frame + "splash particle " + std::to_string(s.id) + where({s.x, s.y}) +

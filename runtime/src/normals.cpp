@@ -28,9 +28,24 @@ void interior_normals(const float* __restrict x, const float* __restrict y, cons
   }
 }
 
+// One line into the world (a plain loop over restrict pointers too): flume x along the line's
+// direction N, z along T = (-N.z, N.x); the normal goes through the inverse transpose of the
+// bend, whose z scale is 1 - bend x. Writes world x and z to wx, wz.
+void place_line(const LineFrame& l, const float* __restrict x, uint32_t n, float* __restrict nx,
+                float* __restrict ny, float* __restrict nz, float* __restrict wx,
+                float* __restrict wz) {
+  for (uint32_t i = 0; i < n; ++i) {
+    const float c = nz[i] / (1.0f - l.bend * x[i]);
+    const float mx = nx[i] * l.nx - c * l.nz, mz = nx[i] * l.nz + c * l.nx;
+    const float inv = 1.0f / std::sqrt(mx * mx + ny[i] * ny[i] + mz * mz);
+    nx[i] = mx * inv, ny[i] *= inv, nz[i] = mz * inv;
+    wx[i] = l.ox + x[i] * l.nx, wz[i] = l.oz + x[i] * l.nz;
+  }
+}
+
 }  // namespace
 
-void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out) {
+void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w) {
   const uint32_t lvl = stages.passes;
   float* __restrict cx = w.line_scratch.data();
   float* __restrict cy = cx + max_vertices;
@@ -71,8 +86,23 @@ void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker
     if (n > 1) normal(n - 1, n - 2, n - 1);
     interior_normals(x, y, cx, cy, cz, n, nx, ny, nz);
     const float* foam_of = foam.data() + line_offset(b);
-    SurfaceVertex* v = out.vertices.data() + vbase[b];
-    for (uint32_t i = 0; i < n; ++i) v[i] = {x[i], y[i], z, nx[i], ny[i], nz[i], foam_of[i]};
+    SurfaceVertex* v = out_vertices + vbase[b];
+    if (!placed) {
+      for (uint32_t i = 0; i < n; ++i) v[i] = {x[i], y[i], z, nx[i], ny[i], nz[i], foam_of[i]};
+    } else {
+      place_line(line_world[built[b]], x, n, nx, ny, nz, cx, cy);  // the across terms are spent
+      for (uint32_t i = 0; i < n; ++i)
+        v[i] = {cx[i], y[i] + world_y, cy[i], nx[i], ny[i], nz[i], foam_of[i]};
+    }
+    if (!out_velocities) continue;
+    // The kinematic condition: the water's velocity normal to a surface y = h is h_t n_y n.
+    std::array<float, 3>* vel = out_velocities + vbase[b];
+    const uint32_t f = sampler.frame(built[b]);
+    const float wz = taper_z(built[b]), x0 = frame_box[f].x0;
+    for (uint32_t i = 0; i < n; ++i) {
+      const float s = height_rate(f, x[i]) * v[i].ny * wz * taper_x(x[i], x0);
+      vel[i] = {s * v[i].nx, s * v[i].ny, s * v[i].nz};
+    }
   }
 }
 

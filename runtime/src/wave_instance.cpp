@@ -146,6 +146,22 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
       m.max_vertices = std::max(m.max_vertices, m.points.size() - m.frame_offset[f]);
     }
     m.frame_offset[F] = uint32_t(m.points.size());
+    m.loop_box = {INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (size_t f = 0; f < F; ++f) {
+      const Box2& b = m.frame_box[f];
+      if (m.frame_offset[f] == m.frame_offset[f + 1]) continue;  // an empty outline
+      m.loop_box = {std::min(m.loop_box.x0, b.x0), std::min(m.loop_box.y0, b.y0), std::max(m.loop_box.x1, b.x1),
+                    std::max(m.loop_box.y1, b.y1)};
+    }
+    if (!(m.loop_box.x0 <= m.loop_box.x1)) m.loop_box = {};
+    float longest_edge = 0;
+    for (size_t f = 0; f < F; ++f)
+      for (uint32_t i = m.frame_offset[f] + 1; i < m.frame_offset[f + 1]; ++i)
+        longest_edge = std::max(longest_edge, std::hypot(m.points[i].x - m.points[i - 1].x, m.points[i].y - m.points[i - 1].y));
+    m.smoothing_margin = settings.smoothing.weight * float(settings.smoothing.passes) * longest_edge;
+    m.offshore_extent = std::max(std::abs(m.loop_box.x0), std::abs(m.loop_box.x1));
+    m.still_water = float(meta.still_water_level) * m.scale;
+    m.frame_seconds = float(meta.frame_interval * time_scale);
     // Indices are 32-bit: every vertex and index of a frame must be addressable.
     if (double(settings.lines) * double(m.max_vertices) * 6.0 > double(UINT32_MAX))
       return Status(StatusCode::invalid_argument, "create: lines x outline vertices is too large for 32-bit indices");
@@ -169,6 +185,8 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     m.sprite_base.resize(n);
     m.last_frame.assign(n, 0);
     m.serial.impl_->reserve(m.max_vertices);
+    m.init_placement();
+    m.init_queries();
     return inst;
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "create: out of memory (lines x outline vertices too large?)");
@@ -249,6 +267,42 @@ Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32
   Status st = end_build(out);
   copy_times(times, out.stats);  // wall time of each phase across all threads
   return st;
+}
+
+FrameCounts WaveInstance::output_bounds(const Asset& asset, const WaveSettings& s) {
+  const size_t n = s.lines, v = asset.max_outline_vertices();
+  return {n * v, 3 * (n > 1 ? n - 1 : 0) * 2 * (v ? v - 1 : 0), s.spray.enabled ? size_t(s.spray.max_sprites) : 0};
+}
+
+FrameCounts WaveInstance::output_bounds() const {
+  const Impl& m = *impl_;
+  const size_t n = m.settings.lines, v = m.max_vertices;
+  return {n * v, 3 * (n > 1 ? n - 1 : 0) * 2 * (v ? v - 1 : 0),
+          m.settings.spray.enabled ? size_t(m.settings.spray.max_sprites) : 0};
+}
+
+Status WaveInstance::build_into(const View& view, const FrameSpans& out, FrameCounts& written, FrameStats* stats) {
+  Impl& m = *impl_;
+  const FrameCounts most = output_bounds();
+  const auto check = [](const char* name, size_t have, size_t need) {
+    if (have >= need) return Status();
+    return Status(StatusCode::invalid_argument, std::string("build_into: ") + name + " holds " + std::to_string(have) +
+                                                    ", the bound (output_bounds) is " + std::to_string(need));
+  };
+  for (const Status& s : {check("vertices", out.vertices.size(), most.vertices),
+                          check("indices", out.indices.size(), most.indices),
+                          check("sprites", out.sprites.size(), most.sprites),
+                          check("velocities", out.velocities.empty() ? most.vertices : out.velocities.size(), most.vertices)})
+    if (!s.ok()) return s;
+  m.spans = &out;
+  const Status st = build(view, m.span_sprites);
+  m.spans = nullptr;
+  if (!st.ok()) return st;
+  const FrameGeometry& g = m.span_sprites;
+  std::copy(g.sprites.begin(), g.sprites.end(), out.sprites.begin());
+  written = {g.stats.vertices, size_t(3) * g.stats.triangles, g.sprites.size()};
+  if (stats) *stats = g.stats;
+  return {};
 }
 
 BuildWorker WaveInstance::make_worker() const {

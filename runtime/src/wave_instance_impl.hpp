@@ -1,6 +1,7 @@
 // WaveInstance internals shared by its source files (not installed).
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "breakwave/wave_instance.hpp"
@@ -29,6 +30,16 @@ class BuildPool;
 struct Box2 {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
 };
+
+// Where line k lies in the world: its flume x = 0 at world (ox, y, oz), flume x along the unit
+// (nx, 0, nz); bend is the coast's signed curvature there [1/m] (> 0: bending towards +x,
+// where the lines converge).
+struct LineFrame {
+  float ox = 0, oz = 0, nx = 1, nz = 0, bend = 0;
+  float world_x(float x) const { return ox + x * nx; }  // of flume x on this line
+  float world_z(float x) const { return oz + x * nz; }
+};
+
 
 // Stage numbering of a build (see BuildPlan): fixed stages around the smoothing passes.
 struct StageLayout {
@@ -72,6 +83,32 @@ struct WaveInstance::Impl {
   size_t max_vertices = 0;
   std::vector<uint32_t> identity;  // 0, 1, 2, ...: the links between two copies of one frame
 
+  // Placement (placement.cpp): each line's LineFrame. `placed` is false for the identity,
+  // which writes the flume frame unchanged (bit for bit).
+  WavePlacement placement;
+  bool placed = false, straight = true;
+  float world_y = 0, heading_cos = 1, heading_sin = 0;
+  std::vector<LineFrame> line_world;
+  // Along a coast, which lines cross each cell of a coarse world grid over the wave: queries
+  // search only those (coast_cell[iz * cells_x + ix] = first, last line, one either side added).
+  std::vector<std::array<uint32_t, 2>> coast_cell;
+  uint32_t cells_x = 0, cells_z = 0;
+  float cell_x0 = 0, cell_z0 = 0, cell_inv = 1;
+  void index_coast_cells();
+  float still_water = 0;    // flume y of still water [m, world units]
+  float offshore_extent = 0;  // largest |x| of any outline [m, world units]
+  Box2 loop_box;            // every outline of the loop (flume frame, world units)
+  float smoothing_margin = 0;  // how far past the outlines' box smoothing may move a vertex
+
+  // Water queries (water_queries.cpp): each stored frame's top surface height resampled on
+  // one x grid, heights[f * grid_n + j] at x = grid_x0 + j * grid_dx.
+  std::vector<float> heights;
+  uint32_t grid_n = 0;
+  float grid_x0 = 0, grid_dx = 1, grid_inv_dx = 1;
+  float frame_seconds = 1;  // a stored frame's playback duration [s]: interval x sqrt(lambda)
+  // One query at world (x, z): `what` = 1 height, 2 and the normal, 3 and the velocity.
+  WaterSample evaluate(float x, float z, int what) const;
+
   // Per-build state, sized at create.
   std::vector<uint32_t> candidates;   // lines after thinning
   std::vector<uint8_t> pair_visible;  // candidate pair j .. j+1 in view
@@ -90,6 +127,13 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> sprite_count, sprite_base;
   std::vector<uint32_t> last_frame;  // per line: the frame spray last saw (wrap detection)
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
+  // Where the stages write vertices and indices: `out`'s vectors, or build_into's spans (then
+  // `out` is span_sprites, which only collects the sprites).
+  SurfaceVertex* out_vertices = nullptr;
+  uint32_t* out_indices = nullptr;
+  std::array<float, 3>* out_velocities = nullptr;  // build_into's, or nullptr
+  const FrameSpans* spans = nullptr;               // during build_into
+  FrameGeometry span_sprites;
   bool building = false;
   uint64_t build_number = 0;  // counts begin_build calls; keys the workers' strip caches
   BuildWorker serial;
@@ -108,6 +152,30 @@ struct WaveInstance::Impl {
     return frame_offset[sampler.frame(built[built_index])];
   }
   float line_z(uint32_t built_index) const { return float(built[built_index]) * z_step; }
+  // The edge taper's weight of line k (crest ends) and of flume x on a frame starting at x0.
+  float taper_z(uint32_t k) const;
+  float taper_x(float x, float x0) const {
+    const float d = placement.taper.offshore;
+    if (!(d > 0)) return 1.0f;
+    const float u = std::clamp((x - x0) / d, 0.0f, 1.0f);
+    return u * u * (3.0f - 2.0f * u);  // smoothstep
+  }
+  bool tapered() const { return placement.taper.crest_ends > 0 || placement.taper.offshore > 0; }
+  // Sets the identity placement and the per-line frames (create).
+  void init_placement();
+  // The world position of flume (x, y, z), between lines by linear interpolation of their frames.
+  std::array<float, 3> to_world(float x, float y, float z) const;
+  // The sprites of each built line from the flume into the world, by the line's frame (their
+  // offset in z from the line along its tangent).
+  void sprites_to_world(FrameGeometry& out) const;
+  // The flume-frame box (world units) every smoothed vertex of the current frame lies in:
+  // the union of every line's outline box (smoothing clamps into it), with still water when
+  // the taper is on. surface_box holds it during a build.
+  Box2 current_box() const;
+  Box2 surface_box;
+  // The world box of the flume box `g` spread over every line.
+  WorldBox world_box(const Box2& g) const;
+  void init_queries();
   // Built line b's positions after `level` smoothing passes: level 0 is the outline itself,
   // odd levels live in Q, even ones in P (pass p reads level p and writes level p + 1).
   LineXY level(uint32_t lvl, uint32_t b) const {
@@ -116,10 +184,12 @@ struct WaveInstance::Impl {
                    : LineXY{px.data() + vbase[b], py.data() + vbase[b]};
   }
 
-  void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
+  void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w);
   void link_nearest(uint32_t strip, const CrossEdge* edges, uint32_t count);
   void stage_smoothing(uint32_t pass, uint32_t begin, uint32_t end, BuildWorker::Impl& w);
-  void stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
+  void stage_normals(uint32_t begin, uint32_t end, BuildWorker::Impl& w);
+  // d/dt of the top of the water of stored frame f at flume x (to the next stored frame).
+  float height_rate(uint32_t frame, float x) const;
   void stage_spray_update(uint32_t begin, uint32_t end);
   void stage_spray_plan(FrameGeometry& out);
   void stage_spray_emit(uint32_t begin, uint32_t end, FrameGeometry& out);

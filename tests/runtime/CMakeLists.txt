@@ -45,3 +45,5 @@ breakwave_warnings(lod_error)
 add_executable(bench_create bench_create.cpp)
 target_link_libraries(bench_create PRIVATE breakwave::runtime breakwave_synthetic_asset)
 breakwave_warnings(bench_create)
+breakwave_test(runtime_placement_test SOURCES placement_test.cpp
+               LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
