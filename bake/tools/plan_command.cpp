@@ -69,8 +69,10 @@ int run_plan_command(PlanOptions o) {
       "cost:    build about %.2f ms per frame on one core (at most: farther lines thin more)",
       p.build_ms);
   if (p.fps_full_quality > 0)
-    std::printf("; llvmpipe at full quality with about this many lines: %.0f fps",
-                p.fps_full_quality);
+    std::printf(
+        "; llvmpipe, full quality, this many lines: %.0f fps as the study measured it "
+        "(load-dependent)",
+        p.fps_full_quality);
   std::printf("\n");
   for (const std::string& n : p.notes) std::printf("note:    %s\n", n.c_str());
   return 0;

@@ -367,12 +367,13 @@ def main(data, doc_path):
                 f.write("# value  build_ms  vertices  rms_mm  p99_mm  max_mm  rms_px  p99_px  max_px\n")
                 # The reference sits at its group's default: no decimation / thinning / stride 1,
                 # one smoothing pass, the spray uncapped (drawn at 2048).
-                at = {"decimation": 0, "thinning": 0, "smoothing": 1, "spray": 2048, "stride": 1, "lines": 256}
+                # (Thinning: full quality is "thinning from infinitely far", listed first.)
+                at = {"decimation": 0, "thinning": 1e9, "smoothing": 1, "spray": 2048, "stride": 1, "lines": 256}
                 rows = sorted([(k["value"], k) for k in ks] + [(at.get(g, 0), full)] * (g != "full"),
-                              key=lambda p: p[0])
+                              key=lambda p: -p[0] if g == "thinning" else p[0])
                 for val, k in rows:
                     e = k["error"] or {}
-                    f.write(f"{val:g} {k['build_ms']:.4f} {k['vertices']} " +
+                    f.write(f"{val if val < 1e9 else 0:g} {k['build_ms']:.4f} {k['vertices']} " +
                             " ".join(f"{e.get(c, 0):.4f}" for c in ("rms_mm", "p99_mm", "max_mm", "rms_px", "p99_px",
                                                                    "max_px")) + "\n")
         md.append("")

@@ -18,15 +18,15 @@ set y2label 'bed height [m] (right axis)'
 set y2range [0:0.6]
 set y2tics
 set key top left
-plot data.'/beach-theory.dat' using 1:2 with lines lw 3 lc rgb "black" dt 2 title 'linear shoaling from the finest bake''s H0', \
+plot data.'/beach-theory.dat' using 1:5 axes x1y2 with filledcurves y1=0 lc rgb "#e8d8b0" title 'bed (right axis)', \
+     data.'/beach-theory.dat' using 1:2 with lines lw 3 lc rgb "black" dt 2 title 'linear shoaling from the finest bake''s H0', \
      data.'/beach-theory.dat' using 1:3 with lines lw 2 lc rgb "#aa0000" dt 4 title 'Goda breaker height Hb(h)', \
      data.'/beach-theory.dat' using 1:4 with lines lw 2 lc rgb "#aa6600" dt 3 title 'McCowan 0.78 h', \
      data.'/beach-H-draft.dat' using 1:2 with lines lw 2 lc rgb "#88bbee" title 'draft (l0 0.04)', \
      data.'/beach-H-default.dat' using 1:2 with lines lw 2 lc rgb "#3377cc" title 'default (l0 0.02)', \
      data.'/beach-H-l00.014.dat' using 1:2 with lines lw 2 lc rgb "#115599" title 'l0 0.014', \
      data.'/beach-H-fine.dat' using 1:2 with lines lw 3 lc rgb "#002244" title 'fine (l0 0.01)', \
-     data.'/beach-breaking.dat' using 2:3 with points pt 7 ps 2 lc rgb "#cc0000" title 'first overturn (mean x) and Hb', \
-     data.'/beach-theory.dat' using 1:5 axes x1y2 with filledcurves y1=0 lc rgb "#e8d8b0" title 'bed (right axis)'
+     data.'/beach-breaking.dat' using 2:3 with points pt 7 ps 2 lc rgb "#cc0000" title 'first overturn (mean x) and Hb'
 unset y2label
 unset y2tics
 unset y2range
@@ -86,7 +86,7 @@ set xtics autofreq
 set output images.'/trade-runtime.png'
 set multiplot layout 1,2 title 'Runtime on the default beach (256 lines unless stated; errors against full quality)'
 set title 'CPU build time against surface error (p99, pixels)'
-set xlabel 'p99 surface error [px] at the study camera (720 px high, 50 deg, 1 m before line 0); under 0.05 px drawn at 0.05'
+set xlabel 'p99 error [px]: 720 px, 50 deg, 1 m before line 0 (under 0.05 drawn at 0.05)'
 set ylabel 'build ms per frame (one core)'
 set logscale x
 set xrange [0.05:30]
@@ -100,7 +100,7 @@ plot data.'/knob-decimation.dat' using ($8 < 0.05 ? 0.05 : $8):2:1 with linespoi
 unset logscale x
 unset xrange
 set logscale x 2
-set title 'cost against lines (full quality)'
+set title 'cost against lines (full quality); fps at the study''s load (table)'
 set xlabel 'lines'
 set ylabel 'build ms (one core)'
 set y2label 'llvmpipe fps at 1280x720'

@@ -11,6 +11,15 @@ endfunction()
 
 if(TARGET breakwave-bake)
   breakwave_cli_checks(breakwave-bake info x.bwave)
+  # plan on the committed curves: a pick for the beach, and a clear refusal of an unmeasured scene.
+  add_test(NAME cli.breakwave-bake.plan COMMAND breakwave-bake plan data/scenes/beach.toml --scale 10 --distance 40
+           --resolution 1080 WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(cli.breakwave-bake.plan PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "bake: .*--preset.*lod.decimation_tolerance = .*lod.thinning_distance")
+  add_test(NAME cli.breakwave-bake.plan_unmeasured_scene COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bake>;plan;harbour;--scale;1;--distance;5;--resolution;720"
+    "-DEXPECT=no measured curves for scene \"harbour\"" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.cmake)
+  set_tests_properties(cli.breakwave-bake.plan_unmeasured_scene PROPERTIES LABELS unit)
 endif()
 if(TARGET breakwave-play)
   breakwave_cli_checks(breakwave-play x.bwave)
