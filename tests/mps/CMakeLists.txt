@@ -10,7 +10,7 @@ breakwave_test(mps_unit_tests
   LIBS breakwave::bake LABELS unit TIMEOUT 300)
 
 breakwave_test(mps_validation_tests
-  SOURCES dambreak_test.cpp extremes_test.cpp hydrostatic_test.cpp wavemaker_test.cpp simulation_helpers.cpp
+  SOURCES courant_test.cpp dambreak_test.cpp extremes_test.cpp hydrostatic_test.cpp wavemaker_test.cpp simulation_helpers.cpp
   LIBS breakwave::bake LABELS validation TIMEOUT 1800)
 
 if(BREAKWAVE_BUILD_BENCHMARKS)

@@ -110,6 +110,9 @@ Result<BakeOutput> run_bake(const Scene& scene, const BakeSettings& settings,
   }
   report.steps = solver.step_count();
   report.simulated_time = solver.time();
+  report.courant_requested = solver.courant_limit();
+  report.max_courant = solver.max_courant();
+  report.retried_steps = solver.retried_steps();
   report.escaped = solver.escaped_count();
   report.frames_recorded = recorder.frame_count();
 

@@ -87,18 +87,52 @@ Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<
 
 Solver::~Solver() = default;
 
+// The step for kStepMargin of time.courant from the velocity at its start, gravity added
+// for one step (so a fluid at rest does not get a step too large once it moves), and at
+// most kMaxGrowth times the last step. The velocity the step ends with can still exceed the
+// prediction (the pressure gradient, the collisions): step() measures it and redoes such a
+// step. The margin and the growth limit keep those redone steps rare. Beach to t = 6 s at
+// time.courant 0.5 and 1.0 with dt_max 10 ms: aiming at the limit itself with no growth
+// limit redid 41 % and 68 % of the steps, (0.8, 1.2) 7 % and 6 %; dam break at 0.1 - 1.0
+// (dt_max 1 ms): 3 - 205 of 620 - 2850 steps redone, with (0.8, 1.2) 0 - 2.
 double Solver::choose_dt() const {
   if (settings_.dt > 0.0) return settings_.dt;
+  constexpr double kStepMargin = 0.8, kMaxGrowth = 1.2;
   double vmax2 = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i)
     vmax2 = std::max(vmax2, particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
   const double vmax = std::sqrt(vmax2);
-  // Estimate the next velocity with one step of gravity, so a fluid at rest does not
-  // get a step too large to be stable once it starts to move.
   const double g = std::hypot(settings_.gx, settings_.gy);
   double dt = settings_.dt_max;
-  if (vmax + g * dt > 0.0) dt = std::min(dt, settings_.courant * settings_.l0 / (vmax + g * dt));
+  if (vmax + g * dt > 0.0) dt = std::min(dt, kStepMargin * settings_.courant * settings_.l0 / (vmax + g * dt));
+  if (step_count_ > 0) dt = std::min(dt, kMaxGrowth * last_.dt);
   return dt;
+}
+
+void Solver::keep_start_of_step() {
+  start_x_ = particles_.x;  // no allocation once the vectors have their size
+  start_y_ = particles_.y;
+  start_vx_ = particles_.vx;
+  start_vy_ = particles_.vy;
+  start_p_ = particles_.p;
+}
+
+void Solver::restore_start_of_step() {
+  particles_.x = start_x_;
+  particles_.y = start_y_;
+  particles_.vx = start_vx_;
+  particles_.vy = start_vy_;
+  particles_.p = start_p_;
+}
+
+std::string courant_summary(double requested, double measured, std::int64_t retried_steps) {
+  char buf[160];
+  if (requested > 0.0)
+    std::snprintf(buf, sizeof buf, "max Courant %.3f (time.courant %g; %lld steps redone at a smaller dt)", measured,
+                  requested, static_cast<long long>(retried_steps));
+  else
+    std::snprintf(buf, sizeof buf, "max Courant %.3f (fixed dt)", measured);
+  return buf;
 }
 
 std::string Solver::where(std::size_t i) const {

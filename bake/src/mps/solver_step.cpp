@@ -3,6 +3,7 @@
 // depend on the number of OpenMP threads.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -18,8 +19,44 @@ inline std::size_t u(Index i) { return static_cast<std::size_t>(i); }
 }  // namespace
 
 Status Solver::step() {
-  const double dt = choose_dt();
   if (settings_.reorder_interval > 0 && step_count_ > 0 && step_count_ % settings_.reorder_interval == 0) reorder();
+  double dt = choose_dt();
+  // choose_dt() bounds the step by the velocity at its start; the pressure gradient and
+  // the collisions can then make it faster (a splash thrown at 60 m/s in one step of the
+  // dam break at time.courant 1). So the Courant number is measured where the step ends,
+  // and a try over time.courant is redone from its start at the dt that would have held it,
+  // with a margin: the velocity change of the projection and of the collisions hardly
+  // depends on dt, so the largest displacement scales with it.
+  const bool cfl = courant_limit() > 0.0;
+  if (cfl) keep_start_of_step();
+  constexpr double kRetryMargin = 0.9;
+  int retries = 0;
+  for (;;) {
+    if (Status s = advance(dt); !s.ok()) return s;
+    // A non-finite Courant number goes on to check_state(), which names the particle.
+    if (!cfl || !(last_.courant > settings_.courant)) break;
+    if (retries == kMaxRetries) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "MPS solver: Courant number %.3g over time.courant = %g after %d smaller tries of step %lld "
+                    "(t = %.6f s, dt down to %.3g s)",
+                    last_.courant, settings_.courant, retries, static_cast<long long>(step_count_ + 1), time_, dt);
+      return {StatusCode::internal, buf};
+    }
+    restore_start_of_step();
+    dt *= kRetryMargin * settings_.courant / last_.courant;
+    ++retries;
+  }
+  last_.retries = retries;
+  retried_steps_ += retries > 0 ? 1 : 0;
+  max_courant_ = std::max(max_courant_, last_.courant);
+  if (Status s = check_state(); !s.ok()) return s;
+  time_ += dt;
+  ++step_count_;
+  return Status::Ok();
+}
+
+Status Solver::advance(double dt) {
   last_ = StepStats{};
   last_.dt = dt;
   int collisions = 0, surface_count = 0;
@@ -50,10 +87,6 @@ Status Solver::step() {
     if (particles_.type[i] == ParticleType::fluid)
       vmax2 = std::max(vmax2, particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
   last_.courant = std::sqrt(vmax2) * dt / settings_.l0;
-  max_courant_ = std::max(max_courant_, last_.courant);
-  if (Status s = check_state(); !s.ok()) return s;
-  time_ += dt;
-  ++step_count_;
   return Status::Ok();
 }
 

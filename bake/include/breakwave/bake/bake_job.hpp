@@ -67,6 +67,10 @@ struct BakeReport {
   size_t escaped = 0;  // fluid particles that left the tank and were removed (mps::Solver)
   int64_t steps = 0;
   double simulated_time = 0;
+  // Step control (mps::Solver): time.courant (0 with a fixed time.dt), the largest Courant
+  // number of the steps taken, and how many steps were redone at a smaller dt to hold it.
+  double courant_requested = 0, max_courant = 0;
+  int64_t retried_steps = 0;
   size_t frames_recorded = 0;
   double mean_outline_vertices = 0;  // over the stored frames
   double mean_splash = 0;            // splash candidates per stored frame

@@ -19,9 +19,16 @@ namespace breakwave::bake::mps {
 
 class PressureSolver;
 
+// The summaries' words on the step control: "max Courant 0.498 (time.courant 0.5; 12 steps
+// redone at a smaller dt)", or "... (fixed dt)" where requested is 0 (time.dt set).
+std::string courant_summary(double requested, double measured, std::int64_t retried_steps);
+
 struct StepStats {
   double dt = 0.0;
-  double courant = 0.0;       // u_max dt / l0 of this step
+  // max |u_i| dt / l0 over the fluid at the end of the step: the largest fluid displacement
+  // of the step (x += dt u at the end velocity) in spacings.
+  double courant = 0.0;
+  int retries = 0;  // tries of this step redone at a smaller dt (Courant over time.courant)
   int poisson_iterations = 0;
   double poisson_error = 0.0;  // relative residual reached
   int collisions = 0;
@@ -31,6 +38,7 @@ struct StepStats {
 
 class Solver {
  public:
+  static constexpr int kMaxRetries = 8;  // tries of one step redone before it fails
   // Validates the settings and the particles; fails on an empty fluid or bad settings.
   static Result<std::unique_ptr<Solver>> create(const SolverSettings& settings, Particles particles,
                                                 std::vector<PistonMotion> motions = {});
@@ -38,10 +46,13 @@ class Solver {
   Solver(const Solver&) = delete;
   Solver& operator=(const Solver&) = delete;
 
-  // Advances one time step. On failure (NaN/Inf, Poisson not converged, a wall particle
-  // out of the domain, more fluid out of it than max_escaped_fraction) returns a status
-  // naming the step, the time and the particle; the state is then unusable. A fluid
-  // particle out of the domain is removed (see SolverSettings::domain_min_x).
+  // Advances one time step. CFL-limited (settings dt = 0), a step whose measured Courant
+  // number (StepStats::courant) exceeds settings courant is redone from its start at a
+  // smaller dt, so every step taken keeps it. On failure (NaN/Inf, Poisson not converged,
+  // a wall particle out of the domain, more fluid out of it than max_escaped_fraction, the
+  // Courant number not held after kMaxRetries) returns a status naming the step, the time
+  // and the particle; the state is then unusable. A fluid particle out of the domain is
+  // removed (see SolverSettings::domain_min_x).
   Status step();
 
   const Particles& particles() const { return particles_; }
@@ -51,7 +62,10 @@ class Solver {
   double time() const { return time_; }
   std::int64_t step_count() const { return step_count_; }
   const StepStats& last_step() const { return last_; }
-  double max_courant() const { return max_courant_; }
+  double max_courant() const { return max_courant_; }             // over the steps taken
+  std::int64_t retried_steps() const { return retried_steps_; }  // steps redone at a smaller dt
+  // The Courant number step() holds: settings courant, 0 with a fixed dt (settings dt > 0).
+  double courant_limit() const { return settings_.dt > 0.0 ? 0.0 : settings_.courant; }
   const SolverSettings& settings() const { return settings_; }
   const LatticeConstants& lattice() const { return lattice_; }
   std::size_t fluid_count() const { return fluid_count_; }  // fluid particles still simulated
@@ -61,6 +75,10 @@ class Solver {
   Solver(const SolverSettings& settings, Particles particles, std::vector<PistonMotion> motions);
 
   double choose_dt() const;
+  // The phases of one step at dt, the Courant number measured at its end (last_).
+  Status advance(double dt);
+  void keep_start_of_step();
+  void restore_start_of_step();
   // The phases up to the Poisson solve share out their loops (omp for) over the team of
   // the parallel region they are called in, and every thread of it must call them; called
   // outside a region, one thread does it all. The counts are added to the given totals.
@@ -101,6 +119,10 @@ class Solver {
   std::vector<std::int32_t> inner_j_;
   std::vector<double> inner_gx_, inner_gy_;
   std::vector<double> list_x_, list_y_;  // positions the neighbour list was built at
+  // What a step changes and a redone try reads: x, y, u of every particle, p (the warm start
+  // of the Poisson solve). The rest is recomputed from these (the neighbour list checks
+  // itself against list_x_, list_y_).
+  std::vector<double> start_x_, start_y_, start_vx_, start_vy_, start_p_;
   // C_i^-1 (symmetric: xx, xy, yy) of the corrected gradient and divergence; d I elsewhere.
   std::vector<double> cinv_xx_, cinv_xy_, cinv_yy_;
   std::vector<double> cdet_;  // det C_i where C_i^-1 is used, else 0
@@ -113,6 +135,7 @@ class Solver {
   double time_ = 0.0;
   std::int64_t step_count_ = 0;
   double max_courant_ = 0.0;
+  std::int64_t retried_steps_ = 0;
   StepStats last_;
 };
 

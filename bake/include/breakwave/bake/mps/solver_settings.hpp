@@ -41,7 +41,9 @@ struct SolverSettings {
 
   double dt = 0.0;             // fixed time step [s]; 0 = CFL-limited up to dt_max
   double dt_max = 1.0e-3;      // [s] largest step when CFL-limited
-  double courant = 0.2;        // target Courant number u_max dt / l0 when CFL-limited
+  // When CFL-limited, every step keeps C = max fluid |u| dt / l0 (u at the step's end) <= courant:
+  // Solver::step() redoes a step that ends over it at a smaller dt.
+  double courant = 0.2;
 
   double re_density = 2.1;     // influence radius for number density and gradient [l0]
   double re_laplacian = 3.1;   // influence radius for the Laplacian [l0]
