@@ -88,9 +88,10 @@ void print_summary(const bake::BakeReport& r, const AssetData& asset, size_t ass
   // position, velocity, n/n0: 25 bytes). Mesh cache: 256 lines x outline vertices x 16 bytes.
   const double raw = double(r.particles) * 25.0 * frames;
   const double mesh_cache = 256.0 * r.mean_outline_vertices * 16.0 * frames;
-  std::printf("%s: %zu particles (%zu fluid), %lld steps to t = %.3f s, %s", m.scene_name.c_str(), r.particles,
-              r.fluid_particles, static_cast<long long>(r.steps), r.simulated_time,
-              bake::mps::courant_summary(r.courant_requested, r.max_courant, r.retried_steps).c_str());
+  std::printf(
+      "%s: %zu particles (%zu fluid), %lld steps to t = %.3f s, %s", m.scene_name.c_str(),
+      r.particles, r.fluid_particles, static_cast<long long>(r.steps), r.simulated_time,
+      bake::mps::courant_summary(r.courant_requested, r.max_courant, r.retried_steps).c_str());
   if (r.escaped > 0) std::printf("; %zu fluid particles left the tank and were removed", r.escaped);
   std::printf("\n");
   std::printf("wall time %.2f s: simulation %.2f s (%.3f ms/step), recording %.2f s, loop %.2f s, build %.2f s, "

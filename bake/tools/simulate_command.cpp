@@ -81,9 +81,12 @@ int run_simulate(const SimulateOptions& o) {
   std::fprintf(stderr,
                "\n%s: %lld steps, %zu particles (%zu fluid), %s, %.1f Poisson iterations/step, "
                "%.3f s (%.3f ms/step), %zu snapshots in %s\n",
-               s.name.c_str(), static_cast<long long>(solver.step_count()), solver.particles().size(), solver.fluid_count(),
-               bake::mps::courant_summary(solver.courant_limit(), solver.max_courant(), solver.retried_steps()).c_str(), iterations / steps, seconds, 1e3 * seconds / steps, series.count(),
-               o.out.c_str());
+               s.name.c_str(), static_cast<long long>(solver.step_count()),
+               solver.particles().size(), solver.fluid_count(),
+               bake::mps::courant_summary(solver.courant_limit(), solver.max_courant(),
+                                          solver.retried_steps())
+                   .c_str(),
+               iterations / steps, seconds, 1e3 * seconds / steps, series.count(), o.out.c_str());
   if (solver.escaped_count() > 0)
     std::fprintf(stderr, "%s: %zu fluid particles left the tank and were removed\n", s.name.c_str(), solver.escaped_count());
   return 0;

@@ -122,6 +122,45 @@ TEST(MpsSolver, StillBlockWithoutGravityStaysStill) {
   }
 }
 
+// A block compressed to 0.85 l0 spacing, at rest without gravity: the step is chosen at
+// dt_max (nothing moves at its start), and the pressure of the compression throws the block
+// apart within the step, a velocity change that hardly depends on dt. The tries that end over
+// time.courant are redone smaller; every step taken keeps C <= time.courant. With a fixed dt
+// nothing is redone.
+TEST(MpsSolver, StepOverTheCourantLimitIsRedoneSmaller) {
+  mps::Particles block;
+  for (int i = 0; i < 10; ++i)
+    for (int j = 0; j < 10; ++j) block.push(ParticleType::fluid, 0.0085 * i, 0.0085 * j);
+  mps::SolverSettings settings;
+  settings.gy = 0.0;
+  settings.courant = 0.05;
+  auto made = mps::Solver::create(settings, block);
+  ASSERT_TRUE(made.ok()) << made.status().message();
+  mps::Solver& s = *made.value();
+  ASSERT_EQ(s.courant_limit(), 0.05);
+  for (int k = 0; k < 10; ++k) {
+    const breakwave::Status st = s.step();
+    ASSERT_TRUE(st.ok()) << st.message();
+    EXPECT_LE(s.last_step().courant, 0.05) << k;
+  }
+  EXPECT_GT(s.retried_steps(), 0);
+  EXPECT_GT(s.max_courant(), 0.0);
+  EXPECT_LE(s.max_courant(), 0.05);
+  EXPECT_NE(mps::courant_summary(s.courant_limit(), s.max_courant(), s.retried_steps())
+                .find("time.courant 0.05"),
+            std::string::npos);
+
+  settings.dt = settings.dt_max;
+  auto fixed = mps::Solver::create(settings, block);
+  ASSERT_TRUE(fixed.ok()) << fixed.status().message();
+  EXPECT_EQ(fixed.value()->courant_limit(), 0.0);
+  ASSERT_TRUE(fixed.value()->step().ok());
+  EXPECT_EQ(fixed.value()->retried_steps(), 0);
+  EXPECT_GT(fixed.value()->last_step().courant, 0.05);  // what the limit above stopped
+  EXPECT_NE(mps::courant_summary(0.0, fixed.value()->max_courant(), 0).find("fixed dt"),
+            std::string::npos);
+}
+
 TEST(MpsSolver, PoissonNotConvergedIsClearError) {
   auto s = solver_for(box_scene(""), {"solver.max_iterations=1", "solver.tolerance=1e-14"});
   ASSERT_TRUE(s);

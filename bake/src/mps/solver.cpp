@@ -104,7 +104,8 @@ double Solver::choose_dt() const {
   const double vmax = std::sqrt(vmax2);
   const double g = std::hypot(settings_.gx, settings_.gy);
   double dt = settings_.dt_max;
-  if (vmax + g * dt > 0.0) dt = std::min(dt, kStepMargin * settings_.courant * settings_.l0 / (vmax + g * dt));
+  if (vmax + g * dt > 0.0)
+    dt = std::min(dt, kStepMargin * settings_.courant * settings_.l0 / (vmax + g * dt));
   if (step_count_ > 0) dt = std::min(dt, kMaxGrowth * last_.dt);
   return dt;
 }
@@ -128,7 +129,8 @@ void Solver::restore_start_of_step() {
 std::string courant_summary(double requested, double measured, std::int64_t retried_steps) {
   char buf[160];
   if (requested > 0.0)
-    std::snprintf(buf, sizeof buf, "max Courant %.3f (time.courant %g; %lld steps redone at a smaller dt)", measured,
+    std::snprintf(buf, sizeof buf,
+                  "max Courant %.3f (time.courant %g; %lld steps redone at a smaller dt)", measured,
                   requested, static_cast<long long>(retried_steps));
   else
     std::snprintf(buf, sizeof buf, "max Courant %.3f (fixed dt)", measured);

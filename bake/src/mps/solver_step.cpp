@@ -38,9 +38,10 @@ Status Solver::step() {
     if (retries == kMaxRetries) {
       char buf[256];
       std::snprintf(buf, sizeof buf,
-                    "MPS solver: Courant number %.3g over time.courant = %g after %d smaller tries of step %lld "
-                    "(t = %.6f s, dt down to %.3g s)",
-                    last_.courant, settings_.courant, retries, static_cast<long long>(step_count_ + 1), time_, dt);
+                    "MPS solver: Courant number %.3g over time.courant = %g after %d smaller "
+                    "tries of step %lld (t = %.6f s, dt down to %.3g s)",
+                    last_.courant, settings_.courant, retries,
+                    static_cast<long long>(step_count_ + 1), time_, dt);
       return {StatusCode::internal, buf};
     }
     restore_start_of_step();

@@ -62,7 +62,7 @@ class Solver {
   double time() const { return time_; }
   std::int64_t step_count() const { return step_count_; }
   const StepStats& last_step() const { return last_; }
-  double max_courant() const { return max_courant_; }             // over the steps taken
+  double max_courant() const { return max_courant_; }            // over the steps taken
   std::int64_t retried_steps() const { return retried_steps_; }  // steps redone at a smaller dt
   // The Courant number step() holds: settings courant, 0 with a fixed dt (settings dt > 0).
   double courant_limit() const { return settings_.dt > 0.0 ? 0.0 : settings_.courant; }
