@@ -46,9 +46,14 @@ FrontErrors run_dam_break(const std::vector<std::string>& overrides) {
 
 }  // namespace
 
-// The scene as shipped, with the corrected divergence: the front within the 0.03 of the
-// reference open-source MPS code (issue 3). The figure moves with a 1-2 % change of dt_max:
-// 0.015-0.028 over five such runs (scripts/dambreak-front-screen.sh).
+// The bars sit outside the noise of the front: one run's mean |dZ| moves with a 1-2 % change
+// of dt_max (the surge is chaotic at the particle scale). Each bar is the largest of seven
+// runs at dt_max x 0.98, 0.99, 0.995, 1.00, 1.005, 1.01, 1.02 plus half their range (a run
+// beyond the seven may fall past their largest by about that), rounded up to 0.005:
+//   FACTORS="0.98 0.99 0.995 1.00 1.005 1.01 1.02" scripts/dambreak-front-screen.sh build [KEYS]
+
+// The scene as shipped, with the corrected divergence. Against the K&O MPS curve the seven
+// runs give 0.018 0.012 0.023 0.019 0.035 0.009 0.018 (mean 0.019): bar 0.035 + 0.013 -> 0.05.
 TEST(MpsValidation, DamBreakSurgeFront) {
   const FrontErrors e = run_dam_break({});
   RecordProperty("front_error_ko_mps", std::to_string(e.ko_mps));
@@ -56,18 +61,20 @@ TEST(MpsValidation, DamBreakSurgeFront) {
   RecordProperty("front_error_martin_moyce", std::to_string(e.martin_moyce));
   EXPECT_GE(e.n_mps, 5);
   EXPECT_GE(e.n_exp, 7);
-  EXPECT_LE(e.ko_mps, 0.03);
+  EXPECT_LE(e.ko_mps, 0.05);
   EXPECT_LE(e.ko_experiment, 0.35);
 }
 
-// The plain divergence, which the wave scenes keep (with the corrected one the beach's
-// breakers curl over the flat bed): issue 3's bars. 0.050 here (0.034-0.058 over five
-// perturbed runs), ahead of the K&O MPS curve.
-TEST(MpsValidation, DamBreakSurgeFrontPlainDivergence) {
-  const FrontErrors e = run_dam_break({"solver.divergence=plain"});
+// The wave scenes' own solver settings (beach, wavemaker, wharf: the plain divergence, with
+// which the beach's breakers do not curl over the flat bed, and collision_distance 0.65),
+// the model the product bakes with. Ahead of the K&O MPS curve: the seven runs give
+// 0.045 0.040 0.051 0.045 0.049 0.050 0.040 (mean 0.046): bar 0.051 + 0.006 -> 0.06.
+TEST(MpsValidation, DamBreakSurgeFrontWaveSceneSettings) {
+  const FrontErrors e =
+      run_dam_break({"solver.divergence=plain", "solver.collision_distance=0.65"});
   RecordProperty("front_error_ko_mps", std::to_string(e.ko_mps));
   EXPECT_GE(e.n_mps, 5);
   EXPECT_GE(e.n_exp, 7);
-  EXPECT_LE(e.ko_mps, 0.10);
+  EXPECT_LE(e.ko_mps, 0.06);
   EXPECT_LE(e.ko_experiment, 0.35);
 }

@@ -24,11 +24,11 @@ enum class DivergenceModel : std::uint8_t {
   corrected,  // on fluid rows the corrected gradient's form, dummies masked: C_i^-1 where
               // det C_i is at least 0.4 of a full lattice's, d I elsewhere (with the pmin
               // gradient: plain everywhere). It matches the corrected gradient, so the projection
-              // does not overshoot on truncated stencils. Dam-break front 0.015 from the K&O MPS
-              // curve (plain 0.050), hydrostatic RMS 1.11 % (1.05 %; worst step 7.8 %, 3.7 %);
-              // but the beach overturns over the flat bed (2 frames) with 27 splash candidates
-              // a frame, and at the gradient's 0.2 trust level a particle leaves it: not the
-              // default (issue 3).
+              // does not overshoot on truncated stencils. Dam-break front 0.019 from the K&O MPS
+              // curve (plain, with the wave scenes' collision_distance 0.65: 0.046), hydrostatic
+              // RMS 1.11 % (1.05 %; worst step 7.8 %, 3.7 %); but the beach overturns over the
+              // flat bed (2 frames) with 27 splash candidates a frame, and at the gradient's 0.2
+              // trust level a particle leaves it: not the default (issue 3).
 };
 
 enum class Preconditioner : std::uint8_t { incomplete_cholesky, jacobi, modified_incomplete_cholesky };
