@@ -24,11 +24,11 @@ enum class DivergenceModel : std::uint8_t {
   corrected,  // on fluid rows the corrected gradient's form, dummies masked: C_i^-1 where
               // det C_i is at least 0.4 of a full lattice's, d I elsewhere (with the pmin
               // gradient: plain everywhere). It matches the corrected gradient, so the projection
-              // does not overshoot on truncated stencils. Dam-break front 0.015 from the K&O MPS
-              // curve (plain 0.050), hydrostatic RMS 1.11 % (1.05 %; worst step 7.8 %, 3.7 %);
-              // but the beach overturns over the flat bed (2 frames) with 27 splash candidates
-              // a frame, and at the gradient's 0.2 trust level a particle leaves it: not the
-              // default (issue 3).
+              // does not overshoot on truncated stencils. Dam-break front 0.019 from the K&O MPS
+              // curve (plain, with the wave scenes' collision_distance 0.65: 0.046), hydrostatic
+              // RMS 1.11 % (1.05 %; worst step 7.8 %, 3.7 %); but the beach overturns over the
+              // flat bed (2 frames) with 27 splash candidates a frame, and at the gradient's 0.2
+              // trust level a particle leaves it: not the default (issue 3).
 };
 
 enum class Preconditioner : std::uint8_t { incomplete_cholesky, jacobi, modified_incomplete_cholesky };
@@ -41,7 +41,9 @@ struct SolverSettings {
 
   double dt = 0.0;             // fixed time step [s]; 0 = CFL-limited up to dt_max
   double dt_max = 1.0e-3;      // [s] largest step when CFL-limited
-  double courant = 0.2;        // target Courant number u_max dt / l0 when CFL-limited
+  // When CFL-limited, every step keeps C = max fluid |u| dt / l0 (u at the step's end) <= courant:
+  // Solver::step() redoes a step that ends over it at a smaller dt.
+  double courant = 0.2;
 
   double re_density = 2.1;     // influence radius for number density and gradient [l0]
   double re_laplacian = 3.1;   // influence radius for the Laplacian [l0]
