@@ -221,14 +221,12 @@ void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker:
   }
 }
 
+// Spray is replayed from each line's history (spray.hpp), so it does not matter which lines
+// were built before, how often, or on how many threads.
 void WaveInstance::Impl::stage_spray_update(uint32_t begin, uint32_t end) {
   const uint64_t tick = sampler.tick();
-  for (uint32_t b = begin; b < end; ++b) {
-    const uint32_t k = built[b], f = sampler.frame(k);
-    const bool restart = f < last_frame[k];  // wrapped to the start of the segment
-    last_frame[k] = f;
-    sprite_count[b] = spray.update_line(k, asset->frame(f), tick, restart);
-  }
+  for (uint32_t b = begin; b < end; ++b)
+    sprite_count[b] = spray.count_line(sampler, built[b], tick);
 }
 
 void WaveInstance::Impl::stage_spray_plan(FrameGeometry& out) {
@@ -248,8 +246,8 @@ void WaveInstance::Impl::stage_spray_emit(uint32_t begin, uint32_t end, FrameGeo
   const uint64_t tick = sampler.tick();
   for (uint32_t b = begin; b < end; ++b)
     if (sprite_count[b])
-      spray.emit_line(built[b], asset->frame(sampler.frame(built[b])), tick, line_z(b), scale,
-                      out.sprites.data() + sprite_base[b]);
+      spray.emit_line(sampler, built[b], tick, line_z(b), scale,
+                      out.sprites.data() + sprite_base[b], sprite_count[b]);
 }
 
 void WaveInstance::run_stage(uint32_t stage, uint32_t begin, uint32_t end, BuildWorker& worker,

@@ -1,4 +1,5 @@
-// The per-line playback position, eqs. (8)-(11) of the seed paper, with exact rate keeping.
+// The per-line playback position, eqs. (8)-(11) of the seed paper, with exact rate keeping
+// and O(1) access to any tick (see line_sampler.hpp).
 #include "line_sampler.hpp"
 
 #include <algorithm>
@@ -7,9 +8,16 @@
 
 namespace breakwave {
 
+namespace {
+
+constexpr uint64_t kUnitsPerFrame = uint64_t(1) << kPositionBits;
+constexpr uint64_t kUnitMask = kUnitsPerFrame - 1;
+
+}  // namespace
+
 uint32_t noise_rows_for(uint32_t lines, uint32_t dk) {
-  // At most ~4096 rows (16 MB of table at T = 1024): lines further apart than that reuse rows,
-  // which is invisible at 4096 x line_spacing apart.
+  // At most ~4096 rows (32 MB of cumulative sums at T = 1024): lines further apart than that
+  // reuse rows, which is invisible at 4096 x line_spacing apart.
   uint32_t k = std::clamp<uint32_t>(lines, 16, kMaxNoiseRows);
   if (dk == 0) return k;
   while (std::gcd(k, dk) != 1) ++k;
@@ -20,16 +28,70 @@ Result<LineSampler> LineSampler::create(const LineSamplerSettings& s) {
   if (s.lines < 1) return Status(StatusCode::invalid_argument, "lines must be at least 1");
   if (s.frames < 1) return Status(StatusCode::invalid_argument, "the loop segment has no frames");
   if (!(s.ds >= 0) || !std::isfinite(s.ds) || s.ds > 1e9)
-    return Status(StatusCode::invalid_argument, "ds must be a finite number in [0, 1e9] frames per tick");
-  Result<NoiseTable> noise = NoiseTable::create(s.noise, noise_rows_for(s.lines, s.dk), s.seed);
+    return Status(StatusCode::invalid_argument,
+                  "ds must be a finite number in [0, 1e9] frames per tick");
+  const uint32_t K = noise_rows_for(s.lines, s.dk);
+  Result<NoiseTable> noise = NoiseTable::create(s.noise, K, s.seed);
   if (!noise) return noise.status();
+  const NoiseTable& table = noise.value();
+  const uint32_t T = table.columns();
+  const uint64_t cycle = s.dk == 0 ? T : uint64_t(K) * T;
+  // The largest cumulative sum must stay below 2^62 units (positions add two of them).
+  const double largest =
+      s.ds * (1.0 + double(s.noise.amplitude) + 1e-6) * double(cycle) * double(kUnitsPerFrame);
+  if (!(largest < 0x1p62))
+    return Status(StatusCode::invalid_argument,
+                  "ds x noise table size is too large for the sampler's position sums (ds " +
+                      std::to_string(s.ds) + " frames per tick, " + std::to_string(cycle) +
+                      " table entries a cycle)");
   try {
     LineSampler out;
     out.settings_ = s;
-    out.noise_ = std::move(noise).value();
+    out.rows_ = K;
+    out.columns_ = T;
+    out.cycle_ = cycle;
+    // fd with a carry (eq. 11), applied to the table once: each entry is rounded to whole
+    // units and the rest carried to the next, so every partial sum is within half a unit.
+    const auto accumulate = [&](uint32_t row, double& rest, uint64_t& sum) {
+      for (uint32_t t = 0; t < T; ++t) {
+        const double exact = s.ds * table.value(row, t) * double(kUnitsPerFrame) + rest;
+        const double whole = std::floor(exact);
+        rest = exact - whole;
+        sum += uint64_t(whole);
+        out.cum_.push_back(sum);
+      }
+    };
+    out.begin_.resize(s.lines);
+    out.start_.resize(s.lines);
+    if (s.dk == 0) {  // each line cycles its own row
+      out.cum_.reserve(size_t(K) * (T + 1));
+      for (uint32_t r = 0; r < K; ++r) {
+        double rest = 0;
+        uint64_t sum = 0;
+        out.cum_.push_back(0);
+        accumulate(r, rest, sum);
+      }
+      for (uint32_t k = 0; k < s.lines; ++k) {
+        out.begin_[k] = uint64_t(k % K) * (T + 1);
+        out.start_[k] = 0;
+      }
+    } else {  // one cycle: rows 0, dk, 2 dk, ... (mod K), each for T ticks
+      out.cum_.reserve(size_t(cycle) + 1);
+      out.cum_.push_back(0);
+      std::vector<uint32_t> place(K);  // where row r comes in the cycle
+      double rest = 0;
+      uint64_t sum = 0;
+      for (uint32_t j = 0; j < K; ++j) {
+        const uint32_t r = uint32_t(uint64_t(j) * s.dk % K);
+        place[r] = j;
+        accumulate(r, rest, sum);
+      }
+      for (uint32_t k = 0; k < s.lines; ++k) {
+        out.begin_[k] = 0;
+        out.start_[k] = uint64_t(place[k % K]) * T;
+      }
+    }
     out.frame_.assign(s.lines, 0);
-    out.steps_.assign(s.lines, 0);
-    out.carry_.assign(s.lines, 0.0);
     return out;
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "out of memory creating the line sampler");
@@ -37,30 +99,62 @@ Result<LineSampler> LineSampler::create(const LineSamplerSettings& s) {
 }
 
 uint32_t LineSampler::row(uint32_t k, uint64_t i) const {
-  const uint64_t K = noise_.rows();
-  const uint64_t cycle = i / noise_.columns();
+  const uint64_t K = rows_;
+  const uint64_t cycle = i / columns_;
   // (k + cycle * dk) mod K without overflow for any tick count.
   return uint32_t((k % K + (cycle % K) * (settings_.dk % K)) % K);
 }
 
-void LineSampler::step() {
-  const uint32_t T = noise_.columns(), K = noise_.rows();
-  const uint32_t column = uint32_t(tick_ % T);
-  const uint32_t first_row = row(0, tick_);
-  const double ds = settings_.ds, correction = noise_.mean_correction();
-  const uint64_t F = settings_.frames;
-  const float* table = noise_.values().data();
-  uint32_t r = first_row;
-  for (size_t k = 0; k < frame_.size(); ++k) {
-    const double exact = ds * (double(table[size_t(r) * T + column]) + correction) + carry_[k];
-    const double whole = std::floor(exact);  // fd: round to a stored frame ...
-    carry_[k] = exact - whole;               // ... and carry the rest (eq. 11)
-    const uint64_t step = uint64_t(whole);
-    steps_[k] += int64_t(step);
-    frame_[k] = uint32_t((frame_[k] + step % F) % F);
-    if (++r == K) r = 0;
-  }
+uint128_t LineSampler::position(uint32_t k, uint64_t i) const {
+  const uint64_t* cum = cum_.data() + begin_[k];
+  const uint64_t n = start_[k] + i;  // no overflow: start < 2^28 entries, i <= 2^40
+  const uint64_t cycles = n / cycle_, rest = n % cycle_;
+  return (uint128_t)cycles * cum[cycle_] + cum[rest] - cum[start_[k]];
+}
+
+uint32_t LineSampler::frame_of(uint128_t p) const {
+  return uint32_t((p >> kPositionBits) % settings_.frames);
+}
+
+void LineSampler::set_tick(uint64_t tick) {
+  tick_ = std::min(tick, kMaxTick);
+  for (uint32_t k = 0; k < frame_.size(); ++k) frame_[k] = frame_of(position(k, tick_));
+}
+
+uint32_t LineSampler::frame_at(uint32_t k, uint64_t tick) const {
+  return frame_of(position(k, std::min(tick, kMaxTick)));
+}
+
+int64_t LineSampler::steps(uint32_t k) const {
+  return int64_t(uint64_t(position(k, tick_) >> kPositionBits));
+}
+
+double LineSampler::carry(uint32_t k) const {
+  return double(uint64_t(position(k, tick_)) & kUnitMask) / double(kUnitsPerFrame);
+}
+
+LineSampler::Cursor LineSampler::cursor(uint32_t k, uint64_t tick) const {
+  Cursor c;
+  tick = std::min(tick, kMaxTick);
+  const uint128_t p = position(k, tick);
+  c.s_ = this;
+  c.cum_ = cum_.data() + begin_[k];
+  c.index_ = (start_[k] + tick) % cycle_;
+  c.units_ = uint64_t(p) & kUnitMask;
+  c.tick_ = tick;
+  c.frame_ = frame_of(p);
+  return c;
+}
+
+void LineSampler::Cursor::next() {
+  units_ += cum_[index_ + 1] - cum_[index_];
+  if (++index_ == s_->cycle_) index_ = 0;
   ++tick_;
+  if (units_ >= kUnitsPerFrame) {
+    const uint64_t F = s_->settings_.frames;
+    frame_ = uint32_t((frame_ + (units_ >> kPositionBits) % F) % F);
+    units_ &= kUnitMask;
+  }
 }
 
 }  // namespace breakwave

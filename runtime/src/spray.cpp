@@ -1,12 +1,50 @@
-// Spray emitters per line, keyed by the stable splash-particle ids (paper sec. 4).
+// Stateless spray (paper sec. 4): thrown-spray sources per stored frame, births from a line's
+// playback history, ballistic flight with drag. See spray.hpp.
 #include "spray.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "random.hpp"
 
 namespace breakwave {
+
+namespace {
+
+constexpr float kGravity = 9.81f;  // [m/s^2] asset units
+
+// Height of the ground profile under x: the highest non-vertical segment spanning x, or
+// -inf where none does.
+float ground_under(std::span<const Vec2f> ground, float x) {
+  float best = -std::numeric_limits<float>::infinity();
+  for (size_t i = 0; i + 1 < ground.size(); ++i) {
+    const Vec2f a = ground[i], b = ground[i + 1];
+    const float lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
+    if (!(hi > lo) || x < lo || x > hi) continue;
+    best = std::max(best, a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x));
+  }
+  return best;
+}
+
+// Three uniform numbers in [0, 1) from 21-bit fields of one hash (straight to float).
+struct Uniform3 {
+  float a, b, c;
+};
+Uniform3 uniform3(uint64_t h) {
+  constexpr float kUnit = 0x1.0p-21f;
+  return {float(uint32_t(h >> 43)) * kUnit, float(uint32_t(h >> 22) & 0x1fffffu) * kUnit,
+          float(uint32_t(h >> 1) & 0x1fffffu) * kUnit};
+}
+
+// One live sprite, asset units, relative to its line (z offset).
+struct Sprite {
+  float x, y, dz;
+  float vx, vy, vz;
+  float size, alpha;  // factors of settings.size and of the colour's alpha
+};
+
+}  // namespace
 
 Status validate_spray_settings(const SpraySettings& s) {
   const auto bad = [](std::string m) { return Status(StatusCode::invalid_argument, std::move(m)); };
@@ -19,14 +57,19 @@ Status validate_spray_settings(const SpraySettings& s) {
   if (s.max_sprites_per_particle < 1 || s.max_sprites_per_particle > 64)
     return bad("spray.max_sprites_per_particle must be in [1, 64]");
   if (!finite(s.lifespan_min) || !finite(s.lifespan_max) || !(s.lifespan_min > 0) ||
-      s.lifespan_max < s.lifespan_min || s.lifespan_max > 3600)
-    return bad("spray.lifespan_min/max must satisfy 0 < min <= max <= 3600 s");
+      s.lifespan_max < s.lifespan_min || s.lifespan_max > kMaxSprayLifespan)
+    return bad("spray.lifespan_min/max must satisfy 0 < min <= max <= 10 s");
   if (!finite(s.size) || s.size < 0 || !finite(s.spread) || s.spread < 0)
     return bad("spray.size and spray.spread must be finite and >= 0");
+  if (!finite(s.spread_speed) || s.spread_speed < 0 || s.spread_speed > 100)
+    return bad("spray.spread_speed must be in [0, 100] m/s");
+  if (!finite(s.drag) || s.drag < 0 || s.drag > 100)
+    return bad("spray.drag must be in [0, 100] 1/s");
+  if (!finite(s.min_speed) || s.min_speed < 0) return bad("spray.min_speed must be >= 0");
+  if (!finite(s.min_clearance) || s.min_clearance < 0)
+    return bad("spray.min_clearance must be >= 0");
   for (float c : s.spray_colour)
     if (!finite(c)) return bad("spray.spray_colour must be finite");
-  for (float c : s.water_colour)
-    if (!finite(c)) return bad("spray.water_colour must be finite");
   if (s.max_sprites > (1u << 24)) return bad("spray.max_sprites must be at most 16777216");
   return {};
 }
@@ -36,101 +79,132 @@ uint32_t spray_sprites_for_speed(const SpraySettings& s, float speed) {
   return uint32_t(std::min<double>(s.max_sprites_per_particle, 1.0 + std::min(extra, 1e6)));
 }
 
-Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, uint32_t lines,
-                                        size_t max_splash, uint64_t seed, double tick_seconds,
-                                        double time_scale) {
+Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Asset& asset,
+                                        uint32_t lines, uint64_t seed, const Placement& placement) {
   if (Status st = validate_spray_settings(settings); !st.ok()) return st;
   try {
     SpraySystem s;
     s.settings_ = settings;
+    s.placement_ = placement;
     s.seed_ = seed;
-    s.tick_seconds_ = tick_seconds;
-    s.time_scale_ = time_scale;
-    s.capacity_ = max_splash;
+    s.floor_y_ = float(asset.metadata().still_water_level);
+    s.history_ticks_ = uint32_t(
+        std::ceil(double(settings.lifespan_max) * placement.time_scale / placement.tick_seconds));
     s.thresholds_.resize(lines);
     for (uint32_t k = 0; k < lines; ++k) {
       const double u = detail::unit_double(detail::hash64(seed, k, 0x7468726573ull));  // "thres"
       s.thresholds_[k] =
           float(settings.threshold_min + u * (settings.threshold_max - settings.threshold_min));
     }
-    s.emitters_.resize(2 * size_t(lines) * max_splash);
-    s.side_.assign(lines, 0);
-    s.counts_.assign(lines, 0);
+    // Thrown-spray sources of each stored frame, with the n/n0 the same particle had in the
+    // frame before (the loop is seamless: frame 0 follows the last one).
+    const size_t F = asset.frame_count();
+    const float clearance = settings.min_clearance * float(asset.metadata().particle_spacing);
+    s.first_.resize(F + 1);
+    for (size_t f = 0; f < F; ++f) {
+      s.first_[f] = uint32_t(s.sources_.size());
+      if (!settings.enabled) continue;
+      const std::span<const SplashParticle> now = asset.frame(f).splash;
+      const std::span<const SplashParticle> before = asset.frame((f + F - 1) % F).splash;
+      size_t j = 0;
+      for (const SplashParticle& p : now) {
+        while (j < before.size() && before[j].id < p.id) ++j;
+        if (p.speed() < settings.min_speed) continue;  // drip or film, not thrown
+        if (p.y - ground_under(asset.ground_profile(), p.x) < clearance) continue;  // run-up
+        const float prev = j < before.size() && before[j].id == p.id
+                               ? before[j].density_ratio
+                               : std::numeric_limits<float>::infinity();
+        s.sources_.push_back({p.id, p.x, p.y, p.vx, p.vy, p.density_ratio, prev});
+      }
+    }
+    s.first_[F] = uint32_t(s.sources_.size());
     return s;
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::out_of_memory, "out of memory creating spray state");
+    return Status(StatusCode::out_of_memory, "out of memory creating spray sources");
   }
 }
 
-uint32_t SpraySystem::update_line(uint32_t line, FrameView frame, uint64_t tick, bool restart) {
-  if (!settings_.enabled) return 0;
-  const Emitter* old = current(line);
-  Emitter* next = emitters_.data() + (2 * size_t(line) + (side_[line] ^ 1)) * capacity_;
-  const uint32_t old_count = restart ? 0 : counts_[line];
+template <class Visit>
+void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uint64_t tick,
+                                  Visit&& visit) const {
+  if (!settings_.enabled || tick == 0 || sources_.empty()) return;
+  const SpraySettings& st = settings_;
   const float threshold = thresholds_[line];
-  uint32_t n = 0, o = 0, sprites = 0;
-  // Merge by id: sources still below the threshold keep their emitter, new ones get one,
-  // the rest (back in the water body or gone) lose it.
-  for (uint32_t index = 0; index < frame.splash.size(); ++index) {
-    const SplashParticle& p = frame.splash[index];
-    if (!(p.density_ratio < threshold) || n == capacity_) continue;
-    while (o < old_count && old[o].id < p.id) ++o;
-    Emitter e;
-    if (o < old_count && old[o].id == p.id) {
-      e = old[o++];
-    } else {
-      const uint64_t bits = detail::hash64(seed_, line, p.id, tick);
-      const double life_s =
-          settings_.lifespan_min +
-          detail::unit_double(bits) * double(settings_.lifespan_max - settings_.lifespan_min);
-      e = {
-          p.id, spray_sprites_for_speed(settings_, p.speed()),
-          tick, std::max<uint64_t>(1, uint64_t(std::llround(life_s * time_scale_ / tick_seconds_))),
-          bits, index};
+  const uint32_t F = sampler.settings().frames;
+  const double asset_per_tick = placement_.tick_seconds / placement_.time_scale;
+  const float c = st.drag;
+  LineSampler::Cursor cur = sampler.cursor(line, tick > history_ticks_ ? tick - history_ticks_ : 0);
+  while (cur.tick() < tick) {
+    const uint32_t from = cur.frame();
+    cur.next();
+    const uint32_t to = cur.frame();
+    if (to == from) continue;
+    const uint64_t born = cur.tick();
+    const float age = float(double(tick - born) * asset_per_tick);  // [s] asset time
+    // Births in each stored frame passed on the way (the last few when a line races).
+    const uint32_t passed = std::min((to + F - from) % F, kMaxBirthFramesPerTick);
+    for (uint32_t back = passed; back-- > 0;) {
+      const uint32_t f = (to + F - back) % F;
+      for (const Source& src : sources(f)) {
+        if (!(src.density_ratio < threshold) || src.previous_density_ratio < threshold) continue;
+        const uint64_t event = detail::hash64(seed_, line, uint64_t(f) << 32 | src.id, born);
+        const uint32_t n = spray_sprites_for_speed(st, std::hypot(src.vx, src.vy));
+        for (uint32_t m = 0; m < n; ++m) {
+          const uint64_t h1 = detail::mix64(event + (m + 1) * 0x9e3779b97f4a7c15ull);
+          const Uniform3 life = uniform3(h1);
+          const float lifespan = st.lifespan_min + life.a * (st.lifespan_max - st.lifespan_min);
+          if (!(age < lifespan)) continue;
+          const uint64_t h2 = detail::mix64(h1), h3 = detail::mix64(h2);
+          const Uniform3 kick = uniform3(h2), at = uniform3(h3);
+          const float vx = src.vx + st.spread_speed * (2 * kick.a - 1);
+          const float vy = src.vy + st.spread_speed * (2 * kick.b - 1);
+          const float vz = st.spread_speed * (2 * kick.c - 1);
+          // Ballistic with linear drag c: v' = -g - c v.
+          float decay = 1, reach = age, y_fall = 0.5f * kGravity * age * age;
+          if (c > 1e-4f) {
+            decay = std::exp(-c * age);
+            reach = (1 - decay) / c;
+            y_fall = kGravity * (age - reach) / c;
+          }
+          const float y0 = src.y + st.spread * (at.b - 0.5f);
+          const float y = y0 + vy * reach - y_fall;
+          if (y < std::min(y0, floor_y_)) continue;  // back in the water
+          const float vy_now =
+              c > 1e-4f ? (vy + kGravity / c) * decay - kGravity / c : vy - kGravity * age;
+          Sprite sp;
+          sp.x = src.x + st.spread * (at.a - 0.5f) + vx * reach;
+          sp.y = y;
+          // The line stands for the crest over one spacing: start anywhere across it.
+          sp.dz = placement_.line_spacing * (at.c - 0.5f) + vz * reach;
+          sp.vx = vx * decay;
+          sp.vy = vy_now;
+          sp.vz = vz * decay;
+          sp.size = 0.5f + life.b;                                   // 0.5 .. 1.5 x size
+          sp.alpha = (0.5f + 0.5f * life.c) * (1 - age / lifespan);  // fades as it dies
+          visit(sp);
+        }
+      }
     }
-    e.particle = index;
-    sprites += tick - e.birth_tick < e.life_ticks ? e.sprites : 1;
-    next[n++] = e;
   }
-  side_[line] ^= 1;
-  counts_[line] = n;
-  return sprites;
 }
 
-void SpraySystem::emit_line(uint32_t line, FrameView frame, uint64_t tick, float z, float scale,
-                            SpraySprite* out) const {
-  if (!settings_.enabled) return;
-  const Emitter* e = current(line);
-  const uint32_t count = counts_[line];
-  const float size = settings_.size * scale, spread = settings_.spread * scale;
-  // update_line saw this frame and noted where each emitter's source is in it.
-  for (uint32_t o = 0; o < count; ++o) {
-    const Emitter& em = e[o];
-    if (em.particle >= frame.splash.size() || frame.splash[em.particle].id != em.id)
-      continue;  // another frame
-    const SplashParticle& p = frame.splash[em.particle];
-    const uint64_t age = tick - em.birth_tick;
-    const float x = p.x * scale, y = p.y * scale;
-    if (age >= em.life_ticks) {  // spent: the particle is water again
-      const auto& c = settings_.water_colour;
-      *out++ = {x, y, z, size, c[0], c[1], c[2], c[3]};
-      continue;
-    }
-    const float life = float(age) / float(em.life_ticks);
-    const auto& c = settings_.spray_colour;
-    for (uint32_t m = 0; m < em.sprites; ++m) {
-      // Scatter around the source, widening with age; z spread breaks the line pattern.
-      // Three independent 21-bit fields of one hash, straight to float (no double).
-      const uint64_t h = detail::mix64(em.seed + m * 0x9e3779b97f4a7c15ull);
-      constexpr float kUnit = 0x1.0p-21f;
-      const float ox = float(uint32_t(h >> 43)) * kUnit - 0.5f;
-      const float oy = float(uint32_t(h >> 22) & 0x1fffffu) * kUnit - 0.5f;
-      const float oz = float(uint32_t(h >> 1) & 0x1fffffu) * kUnit - 0.5f;
-      const float r = spread * (0.5f + life);
-      *out++ = {x + ox * r, y + oy * r, z + oz * r, size * (1.0f - 0.5f * life),
-                c[0],       c[1],       c[2],       c[3] * (1.0f - life)};
-    }
-  }
+uint32_t SpraySystem::count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const {
+  uint32_t n = 0;
+  for_each_sprite(sampler, line, tick, [&n](const Sprite&) { ++n; });
+  return n;
+}
+
+void SpraySystem::emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z,
+                            float scale, SpraySprite* out, uint32_t capacity) const {
+  const float size = settings_.size * scale;
+  const float vscale = float(scale / placement_.time_scale);  // Froude: v x sqrt(lambda)
+  const auto& c = settings_.spray_colour;
+  uint32_t n = 0;
+  for_each_sprite(sampler, line, tick, [&](const Sprite& s) {
+    if (n == capacity) return;
+    out[n++] = {s.x * scale, s.y * scale,    z + s.dz * scale, size * s.size, c[0],         c[1],
+                c[2],        c[3] * s.alpha, s.vx * vscale,    s.vy * vscale, s.vz * vscale};
+  });
 }
 
 }  // namespace breakwave

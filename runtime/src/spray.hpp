@@ -1,18 +1,31 @@
-// Spray (paper sec. 4): a splash particle of line k whose n/n0 falls below that line's
-// threshold (random per line, so neighbouring lines do not spawn alike: no belts) turns into
-// several white spray sprites, more the faster it moves. They live a random lifespan and
-// follow their source particle through the segment (ids are stable); after that the particle
-// is drawn in water colour again until it leaves the splash set.
+// Spray (paper sec. 4, made stateless): what a line throws is a function of the line's
+// playback history, so the sprites of a frame depend on (asset, settings, time) only.
+//
+// Sources: at create, each stored frame's splash candidates that a breaker throws: moving at
+// least min_speed and at least min_clearance particle spacings above the ground (the lip, the
+// jet and the bore's front, not the run-up film on the sand; the bake keeps only airborne
+// candidates, outside the water body).
+// Births: line k has its own n/n0 threshold (uniform in [threshold_min, threshold_max], from the
+// seed). A source is born on line k when the line reaches a stored frame in which the source's
+// n/n0 is below the threshold while it was not in the stored frame before (it has just left
+// the water). It becomes 1 + floor(speed * sprites_per_speed) sprites (capped), each with its
+// own random lifespan, size, opacity, start offset (over one line spacing along z, so lines
+// leave no rows) and velocity kick (in x, y and z), hashed from (seed, line, particle, tick).
+// Flight: from then on a sprite flies alone, ballistic from the source's velocity with linear
+// drag, until its lifespan ends or it falls back below the still water (and its birth height).
+// A build walks each built line's last history_ticks() ticks (the longest lifespan) with the
+// sampler's O(1) cursor, so the cost is bounded by settings, not by how long the wave has run.
 #pragma once
 
-#include <array>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "breakwave/asset.hpp"
 #include "breakwave/frame_geometry.hpp"
 #include "breakwave/status.hpp"
 #include "breakwave/wave_settings.hpp"
+#include "line_sampler.hpp"
 
 namespace breakwave {
 
@@ -21,47 +34,59 @@ Status validate_spray_settings(const SpraySettings& s);
 // Sprites one source particle becomes at this speed: 1 + floor(speed * sprites_per_speed), capped.
 uint32_t spray_sprites_for_speed(const SpraySettings& s, float speed);
 
-// Per-line spray state for all lines of an instance. Sized once; allocation-free after.
+// The most stored frames a line may pass in one tick that still give births (a faster line
+// skips the births of the rest: it shows them too briefly to matter).
+constexpr uint32_t kMaxBirthFramesPerTick = 8;
+// The longest lifespan [s] asset time: the history a build walks is bounded by it.
+constexpr float kMaxSprayLifespan = 10.0f;
+
 class SpraySystem {
  public:
-  struct Emitter {
-    uint32_t id;       // source particle
-    uint32_t sprites;  // white sprites while alive
-    uint64_t birth_tick;
-    uint64_t life_ticks;  // lifespan in sampler ticks
-    uint64_t seed;        // per-emitter random bits
-    uint32_t particle;    // index of the source in the frame's splash list at the last update
+  // A thrown-spray source in one stored frame (asset units).
+  struct Source {
+    uint32_t id;
+    float x, y, vx, vy;
+    float density_ratio;
+    float previous_density_ratio;  // the same particle in the stored frame before; +inf if absent
   };
 
-  static Result<SpraySystem> create(const SpraySettings& settings, uint32_t lines,
-                                    size_t max_splash, uint64_t seed, double tick_seconds,
-                                    double time_scale);
+  struct Placement {
+    double tick_seconds = 1.0 / 60;  // playback seconds per sampler tick
+    double time_scale = 1;           // playback seconds per asset second (sqrt(world_scale))
+    float line_spacing = 0.02f;      // [m] asset units
+  };
+
+  static Result<SpraySystem> create(const SpraySettings& settings, const Asset& asset,
+                                    uint32_t lines, uint64_t seed, const Placement& placement);
 
   float threshold(uint32_t line) const { return thresholds_[line]; }
-  // Brings line k's emitters up to date with the frame it shows now; `restart` (the line wrapped
-  // to the start of the segment) drops them. Returns the sprites emit_line will write.
-  uint32_t update_line(uint32_t line, FrameView frame, uint64_t tick, bool restart);
-  // Writes line k's sprites (as counted by update_line) for the frame it shows.
-  void emit_line(uint32_t line, FrameView frame, uint64_t tick, float z, float scale,
-                 SpraySprite* out) const;
-  std::span<const Emitter> emitters(uint32_t line) const { return {current(line), counts_[line]}; }
+  std::span<const Source> sources(uint32_t frame) const {
+    return {sources_.data() + first_[frame], first_[frame + 1] - first_[frame]};
+  }
+  // Ticks of history a build looks back: the longest lifespan.
+  uint32_t history_ticks() const { return history_ticks_; }
+  // The sprites line k shows at `tick` (what emit_line writes).
+  uint32_t count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const;
+  // Writes line k's sprites at `tick` (at most `capacity`), world units: lengths x scale,
+  // z from the line's place `z`.
+  void emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z, float scale,
+                 SpraySprite* out, uint32_t capacity) const;
   const SpraySettings& settings() const { return settings_; }
 
  private:
+  // Calls visit(sprite state) for every live sprite of line k at `tick`, in a fixed order.
+  template <class Visit>
+  void for_each_sprite(const LineSampler& sampler, uint32_t line, uint64_t tick,
+                       Visit&& visit) const;
+
   SpraySettings settings_;
+  Placement placement_;
   uint64_t seed_ = 0;
-  double tick_seconds_ = 1.0 / 60, time_scale_ = 1;
-  size_t capacity_ = 0;  // emitters per line (max splash particles)
-  std::vector<float> thresholds_;
-  // [line][2][capacity], sorted by id: each line's current state and the next one (written
-  // by update_line, which then flips side_ instead of copying).
-  std::vector<Emitter> emitters_;
-  std::vector<uint8_t> side_;
-  std::vector<uint32_t> counts_;
-  // data() + offset, not &v[offset]: with no splash particles (capacity 0) the vector is empty.
-  const Emitter* current(uint32_t line) const {
-    return emitters_.data() + (2 * size_t(line) + side_[line]) * capacity_;
-  }
+  float floor_y_ = 0;  // still-water level [m] asset units
+  uint32_t history_ticks_ = 0;
+  std::vector<float> thresholds_;  // per line
+  std::vector<Source> sources_;    // all frames, back to back
+  std::vector<uint32_t> first_;    // frame f: sources_[first_[f] .. first_[f + 1])
 };
 
 }  // namespace breakwave

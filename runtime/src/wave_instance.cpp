@@ -19,6 +19,18 @@ double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
+Status validate_lod(const LodSettings& lod) {
+  const auto bad = [](std::string m) { return Status(StatusCode::invalid_argument, std::move(m)); };
+  if (!std::isfinite(lod.decimation_tolerance) || lod.decimation_tolerance < 0)
+    return bad("lod.decimation_tolerance must be >= 0");
+  if (!std::isfinite(lod.thinning_distance) || lod.thinning_distance < 0)
+    return bad("lod.thinning_distance must be >= 0");
+  const uint32_t t = lod.max_thinning;
+  if (t < 1 || t > 64 || (t & (t - 1)))
+    return bad("lod.max_thinning must be a power of two in [1, 64]");
+  return {};
+}
+
 Status validate(const WaveSettings& s) {
   const auto bad = [](std::string m) { return Status(StatusCode::invalid_argument, std::move(m)); };
   if (s.lines < 1 || s.lines > 65536) return bad("lines must be in [1, 65536]");
@@ -32,12 +44,7 @@ Status validate(const WaveSettings& s) {
   if (!std::isfinite(s.smoothing.weight) || s.smoothing.weight < 0 || s.smoothing.weight > 1)
     return bad("smoothing.weight must be in [0, 1]");
   if (s.smoothing.passes > 16) return bad("smoothing.passes must be at most 16");
-  if (!std::isfinite(s.lod.decimation_tolerance) || s.lod.decimation_tolerance < 0)
-    return bad("lod.decimation_tolerance must be >= 0");
-  if (!std::isfinite(s.lod.thinning_distance) || s.lod.thinning_distance < 0)
-    return bad("lod.thinning_distance must be >= 0");
-  const uint32_t t = s.lod.max_thinning;
-  if (t < 1 || t > 64 || (t & (t - 1))) return bad("lod.max_thinning must be a power of two in [1, 64]");
+  if (Status st = validate_lod(s.lod); !st.ok()) return st;
   const FoamSettings& f = s.foam;
   if (!std::isfinite(f.lip_spread) || !(f.lip_spread > 0) || !std::isfinite(f.splash_radius) ||
       !(f.splash_radius > 0) || !std::isfinite(f.splash_full) || !(f.splash_full > 0))
@@ -53,6 +60,72 @@ WaveInstance::Impl::Impl() = default;
 WaveInstance::Impl::~Impl() = default;
 WaveInstance::WaveInstance() : impl_(std::make_unique<Impl>()) {}
 WaveInstance::~WaveInstance() = default;
+
+// Outlines of every stored frame: decimated, in world units, with bounding boxes and the foam
+// of each kept vertex (found on the full outline, in asset units). Throws bad_alloc.
+void WaveInstance::Impl::prepare_outlines(float decimation_tolerance) {
+  const size_t F = asset->frame_count();
+  points.clear();
+  points_x.clear();
+  points_y.clear();
+  foam.clear();
+  max_vertices = 0;
+  std::vector<uint8_t> keep;
+  std::vector<std::pair<uint32_t, uint32_t>> stack;
+  std::vector<uint32_t> order;
+  std::vector<float> vertex_foam;
+  frame_offset.resize(F + 1);
+  frame_box.resize(F);
+  frame_monotone.resize(F);
+  frame_clean_start.resize(F);
+  frame_clean_end.resize(F);
+  std::vector<float> suffix_min, prefix_max;
+  for (size_t f = 0; f < F; ++f) {
+    const FrameView frame = asset->frame(f);
+    const std::span<const Vec2f> in = frame.outline;
+    decimate_outline(in, decimation_tolerance, keep, stack);
+    vertex_foam.assign(in.size(), 0.0f);
+    if (settings.foam.enabled) outline_foam(in, frame.splash, settings.foam, order, vertex_foam);
+    frame_offset[f] = uint32_t(points.size());
+    Box2 box{INFINITY, INFINITY, -INFINITY, -INFINITY};
+    for (size_t i = 0; i < in.size(); ++i) {
+      if (!keep[i]) continue;
+      const Vec2f p{in[i].x * scale, in[i].y * scale};
+      points.push_back(p);
+      points_x.push_back(p.x);
+      points_y.push_back(p.y);
+      foam.push_back(vertex_foam[i]);
+      box = {std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x),
+             std::max(box.y1, p.y)};
+    }
+    if (in.empty()) box = {};
+    frame_box[f] = box;
+    bool monotone = true;
+    for (size_t i = frame_offset[f] + 1; i < points.size(); ++i)
+      monotone &= points[i].x >= points[i - 1].x;
+    frame_monotone[f] = monotone;
+    // Clean: every earlier vertex lies left of it and every later one right.
+    const Vec2f* q = points.data() + frame_offset[f];
+    const uint32_t count = uint32_t(points.size() - frame_offset[f]);
+    suffix_min.resize(count + 1);
+    suffix_min[count] = INFINITY;
+    for (uint32_t i = count; i-- > 0;) suffix_min[i] = std::min(suffix_min[i + 1], q[i].x);
+    uint32_t clean = 0;
+    for (float prefix = -INFINITY;
+         clean < count && prefix <= q[clean].x && q[clean].x <= suffix_min[clean + 1];)
+      prefix = std::max(prefix, q[clean++].x);
+    frame_clean_start[f] = clean;
+    prefix_max.resize(count + 1);
+    prefix_max[0] = -INFINITY;
+    for (uint32_t i = 0; i < count; ++i) prefix_max[i + 1] = std::max(prefix_max[i], q[i].x);
+    uint32_t tail = count;
+    while (tail > 0 && prefix_max[tail - 1] <= q[tail - 1].x && q[tail - 1].x <= suffix_min[tail])
+      --tail;
+    frame_clean_end[f] = tail;
+    max_vertices = std::max(max_vertices, points.size() - frame_offset[f]);
+  }
+  frame_offset[F] = uint32_t(points.size());
+}
 
 Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset, const WaveSettings& settings) {
   if (!asset) return Status(StatusCode::invalid_argument, "create: asset is null");
@@ -87,69 +160,22 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     Result<LineSampler> sampler = LineSampler::create(ls);
     if (!sampler) return sampler.status();
     m.sampler = std::move(sampler).value();
-    Result<SpraySystem> spray = SpraySystem::create(settings.spray, settings.lines, m.asset->max_splash_particles(),
-                                                    settings.seed, m.tick_seconds, time_scale);
+    SpraySystem::Placement placement;
+    placement.tick_seconds = m.tick_seconds;
+    placement.time_scale = time_scale;
+    placement.line_spacing = settings.line_spacing;
+    Result<SpraySystem> spray =
+        SpraySystem::create(settings.spray, *m.asset, settings.lines, settings.seed, placement);
     if (!spray) return spray.status();
     m.spray = std::move(spray).value();
 
-    // Outlines of every stored frame: decimated once, in world units, with bounding boxes and
-    // the foam of each kept vertex (found on the full outline, in asset units).
-    std::vector<uint8_t> keep;
-    std::vector<std::pair<uint32_t, uint32_t>> stack;
-    std::vector<uint32_t> order;
-    std::vector<float> foam;
-    m.frame_offset.resize(F + 1);
-    m.frame_box.resize(F);
-    m.frame_monotone.resize(F);
-    m.frame_clean_start.resize(F);
-    m.frame_clean_end.resize(F);
-    std::vector<float> suffix_min, prefix_max;
-    for (size_t f = 0; f < F; ++f) {
-      const FrameView frame = m.asset->frame(f);
-      const std::span<const Vec2f> in = frame.outline;
-      decimate_outline(in, settings.lod.decimation_tolerance, keep, stack);
-      foam.assign(in.size(), 0.0f);
-      if (settings.foam.enabled) outline_foam(in, frame.splash, settings.foam, order, foam);
-      m.frame_offset[f] = uint32_t(m.points.size());
-      Box2 box{INFINITY, INFINITY, -INFINITY, -INFINITY};
-      for (size_t i = 0; i < in.size(); ++i) {
-        if (!keep[i]) continue;
-        const Vec2f p{in[i].x * m.scale, in[i].y * m.scale};
-        m.points.push_back(p);
-        m.points_x.push_back(p.x);
-        m.points_y.push_back(p.y);
-        m.foam.push_back(foam[i]);
-        box = {std::min(box.x0, p.x), std::min(box.y0, p.y), std::max(box.x1, p.x), std::max(box.y1, p.y)};
-      }
-      if (in.empty()) box = {};
-      m.frame_box[f] = box;
-      bool monotone = true;
-      for (size_t i = m.frame_offset[f] + 1; i < m.points.size(); ++i) monotone &= m.points[i].x >= m.points[i - 1].x;
-      m.frame_monotone[f] = monotone;
-      // Clean: every earlier vertex lies left of it and every later one right.
-      const Vec2f* q = m.points.data() + m.frame_offset[f];
-      const uint32_t count = uint32_t(m.points.size() - m.frame_offset[f]);
-      suffix_min.resize(count + 1);
-      suffix_min[count] = INFINITY;
-      for (uint32_t i = count; i-- > 0;) suffix_min[i] = std::min(suffix_min[i + 1], q[i].x);
-      uint32_t clean = 0;
-      for (float prefix = -INFINITY; clean < count && prefix <= q[clean].x && q[clean].x <= suffix_min[clean + 1];)
-        prefix = std::max(prefix, q[clean++].x);
-      m.frame_clean_start[f] = clean;
-      prefix_max.resize(count + 1);
-      prefix_max[0] = -INFINITY;
-      for (uint32_t i = 0; i < count; ++i) prefix_max[i + 1] = std::max(prefix_max[i], q[i].x);
-      uint32_t tail = count;
-      while (tail > 0 && prefix_max[tail - 1] <= q[tail - 1].x && q[tail - 1].x <= suffix_min[tail]) --tail;
-      m.frame_clean_end[f] = tail;
-      m.max_vertices = std::max(m.max_vertices, m.points.size() - m.frame_offset[f]);
-    }
-    m.frame_offset[F] = uint32_t(m.points.size());
+    m.prepare_outlines(settings.lod.decimation_tolerance);
+    m.buffer_vertices = std::max(m.max_vertices, m.asset->max_outline_vertices());
     // Indices are 32-bit: every vertex and index of a frame must be addressable.
-    if (double(settings.lines) * double(m.max_vertices) * 6.0 > double(UINT32_MAX))
+    if (double(settings.lines) * double(m.buffer_vertices) * 6.0 > double(UINT32_MAX))
       return Status(StatusCode::invalid_argument, "create: lines x outline vertices is too large for 32-bit indices");
 
-    const size_t n = settings.lines, V = n * m.max_vertices;
+    const size_t n = settings.lines, V = n * m.buffer_vertices;
     m.candidates.resize(n);
     m.pair_visible.resize(n);
     m.built.resize(n);
@@ -162,12 +188,11 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     m.next_of.resize(V);
     m.prev_link.resize(n);
     m.next_link.resize(n);
-    m.identity.resize(m.max_vertices);
-    for (uint32_t i = 0; i < m.max_vertices; ++i) m.identity[i] = i;
+    m.identity.resize(m.buffer_vertices);
+    for (uint32_t i = 0; i < m.buffer_vertices; ++i) m.identity[i] = i;
     m.sprite_count.resize(n);
     m.sprite_base.resize(n);
-    m.last_frame.assign(n, 0);
-    m.serial.impl_->reserve(m.max_vertices);
+    m.serial.impl_->reserve(m.buffer_vertices);
     return inst;
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "create: out of memory (lines x outline vertices too large?)");
@@ -176,16 +201,57 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
 
 Status WaveInstance::advance(double seconds) {
   Impl& m = *impl_;
-  if (!std::isfinite(seconds) || seconds < 0 || seconds > 600)
-    return Status(StatusCode::invalid_argument, "advance: seconds must be in [0, 600]");
+  const double limit = double(kMaxTick) * m.tick_seconds;
+  if (!std::isfinite(seconds) || seconds < 0 || seconds > limit)
+    return Status(StatusCode::invalid_argument,
+                  "advance: seconds must be a number in [0, " + std::to_string(limit) + "]");
   const auto t0 = Clock::now();
   // Integer ticks plus a remainder below one tick: no float accumulates over hours. The
   // 1e-9 absorbs the round-off of seconds * tick_hz for steps that are whole ticks.
-  m.remainder += seconds;
-  const double whole = std::floor(m.remainder * m.settings.tick_hz + 1e-9);
-  m.remainder = std::max(0.0, m.remainder - whole * m.tick_seconds);
-  m.sampler.step(uint64_t(whole));
+  const double remainder = m.remainder + seconds;
+  const double whole = std::floor(remainder * m.settings.tick_hz + 1e-9);
+  if (double(m.sampler.tick()) + whole > double(kMaxTick))
+    return Status(StatusCode::invalid_argument,
+                  "advance: playback would pass the longest time, " + std::to_string(limit) + " s");
+  m.remainder = std::max(0.0, remainder - whole * m.tick_seconds);
+  m.sampler.step(uint64_t(whole));  // O(lines) however far
   m.last_advance_ms = ms_since(t0);
+  return {};
+}
+
+Status WaveInstance::set_time(double seconds) {
+  Impl& m = *impl_;
+  const double limit = double(kMaxTick) * m.tick_seconds;
+  if (!std::isfinite(seconds) || seconds < 0 || seconds > limit)
+    return Status(StatusCode::invalid_argument,
+                  "set_time: seconds must be a number in [0, " + std::to_string(limit) + "]");
+  if (m.building) return Status(StatusCode::invalid_argument, "set_time: a build is in progress");
+  const auto t0 = Clock::now();
+  // The tick advance() reaches from 0 by steps that add up to `seconds` (the same rounding).
+  const double whole = std::floor(seconds * m.settings.tick_hz + 1e-9);
+  m.remainder = std::max(0.0, seconds - whole * m.tick_seconds);
+  m.sampler.set_tick(uint64_t(whole));
+  m.last_advance_ms = ms_since(t0);
+  return {};
+}
+
+void WaveInstance::reset() {
+  impl_->remainder = 0;
+  impl_->sampler.set_tick(0);
+}
+
+Status WaveInstance::set_lod(const LodSettings& lod) {
+  Impl& m = *impl_;
+  if (Status s = validate_lod(lod); !s.ok()) return s;
+  if (m.building) return Status(StatusCode::invalid_argument, "set_lod: a build is in progress");
+  if (lod.decimation_tolerance != m.settings.lod.decimation_tolerance) {
+    try {  // a one-off: the outlines of every stored frame again (buffers stay as sized)
+      m.prepare_outlines(lod.decimation_tolerance);
+    } catch (const std::bad_alloc&) {
+      return Status(StatusCode::out_of_memory, "set_lod: out of memory decimating the outlines");
+    }
+  }
+  m.settings.lod = lod;
   return {};
 }
 
@@ -252,7 +318,7 @@ Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32
 
 BuildWorker WaveInstance::make_worker() const {
   BuildWorker w;
-  w.impl_->reserve(impl_->max_vertices);
+  w.impl_->reserve(impl_->buffer_vertices);
   return w;
 }
 

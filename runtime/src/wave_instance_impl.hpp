@@ -69,7 +69,9 @@ struct WaveInstance::Impl {
   // outline elsewhere too; see tiling.hpp): the leading run the merge may tile.
   std::vector<uint32_t> frame_clean_start;
   std::vector<uint32_t> frame_clean_end;  // first vertex of the trailing run of clean vertices
-  size_t max_vertices = 0;
+  size_t max_vertices = 0;                // the most vertices of any prepared (decimated) outline
+  size_t buffer_vertices = 0;      // per-line buffer size: the undecimated maximum, so set_lod
+                                   //   never outgrows the buffers sized at create
   std::vector<uint32_t> identity;  // 0, 1, 2, ...: the links between two copies of one frame
 
   // Per-build state, sized at create.
@@ -88,7 +90,6 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> prev_of, next_of;
   std::vector<const uint32_t*> prev_link, next_link;
   std::vector<uint32_t> sprite_count, sprite_base;
-  std::vector<uint32_t> last_frame;  // per line: the frame spray last saw (wrap detection)
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
   bool building = false;
   uint64_t build_number = 0;  // counts begin_build calls; keys the workers' strip caches
@@ -115,6 +116,9 @@ struct WaveInstance::Impl {
     return lvl % 2 ? LineXY{qx.data() + vbase[b], qy.data() + vbase[b]}
                    : LineXY{px.data() + vbase[b], py.data() + vbase[b]};
   }
+
+  // Decimates, scales and boxes every stored frame's outline (create and set_lod).
+  void prepare_outlines(float decimation_tolerance);
 
   void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w, FrameGeometry& out);
   void link_nearest(uint32_t strip, const CrossEdge* edges, uint32_t count);

@@ -10,6 +10,8 @@ breakwave_test(runtime_strip_tiling_test SOURCES strip_tiling_test.cpp
                LIBS breakwave::runtime breakwave_runtime_internals breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_wave_instance_test SOURCES wave_instance_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
+breakwave_test(runtime_exact_time_test SOURCES exact_time_test.cpp
+               LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_allocation_test SOURCES allocation_test.cpp
                LIBS breakwave::runtime breakwave_runtime_synthetic LABELS unit)
 breakwave_test(runtime_spray_test SOURCES spray_test.cpp

@@ -26,9 +26,12 @@ LineSampler make(uint32_t lines, double ds, uint32_t dk, uint32_t frames = 400, 
 TEST(LineSampler, RoundingErrorIsCarriedNotAccumulated) {
   const double ds = 0.537;
   LineSampler s = make(6, ds, 20);
+  // The table the sampler summed (it keeps only the sums): same settings, rows and seed.
+  const NoiseTable noise =
+      NoiseTable::create(s.settings().noise, s.noise_rows(), s.settings().seed).value();
   std::vector<long double> exact(6, 0.0L);
   for (uint64_t i = 0; i < 1000000; ++i) {
-    for (uint32_t k = 0; k < 6; ++k) exact[k] += (long double)ds * s.noise().value(s.row(k, i), i);
+    for (uint32_t k = 0; k < 6; ++k) exact[k] += (long double)ds * noise.value(s.row(k, i), i);
     s.step();
   }
   for (uint32_t k = 0; k < 6; ++k) {
@@ -43,7 +46,7 @@ TEST(LineSampler, DkStepsVisitEveryRowAndEqualiseTheMeanRate) {
   const double ds = 0.75;
   const uint32_t lines = 10, dk = 20, T = 256;
   LineSampler s = make(lines, ds, dk, 400, T);
-  const uint32_t K = s.noise().rows();
+  const uint32_t K = s.noise_rows();
   ASSERT_EQ(K, noise_rows_for(lines, dk));
   ASSERT_EQ(std::gcd(K, dk), 1u);
   std::vector<std::vector<int>> visited(lines, std::vector<int>(K, 0));
@@ -90,6 +93,41 @@ TEST(LineSampler, SwayStaysBoundedWithDkCyclingAndGrowsWithout) {
   EXPECT_LE(with[2], 2 * with[0] + 2) << "bounded with dk";
   EXPECT_GE(without[2], 5 * without[0]) << "grows without dk";
   EXPECT_GT(without[2], 10 * with[2]);
+}
+
+// Exact time: seeking to a tick gives the very state stepping there gives, for both row
+// schedules (dk cycling and dk = 0), and the cursor walks the same frames tick by tick.
+TEST(LineSampler, SeekingEqualsSteppingBitForBit) {
+  for (uint32_t dk : {20u, 0u}) {
+    LineSampler stepped = make(40, 0.537, dk, 97, 64);
+    LineSampler seeker = make(40, 0.537, dk, 97, 64);
+    const uint64_t cycle = uint64_t(stepped.noise_rows()) * 64;
+    for (uint64_t target : {uint64_t(1), uint64_t(63), uint64_t(64), uint64_t(1000), cycle - 1,
+                            cycle, cycle + 1, 3 * cycle + 17}) {
+      while (stepped.tick() < target) stepped.step();
+      seeker.set_tick(target);
+      for (uint32_t k = 0; k < 40; ++k) {
+        ASSERT_EQ(seeker.frame(k), stepped.frame(k))
+            << "dk " << dk << " tick " << target << " line " << k;
+        ASSERT_EQ(seeker.steps(k), stepped.steps(k));
+        ASSERT_EQ(seeker.carry(k), stepped.carry(k));
+        ASSERT_EQ(seeker.frame_at(k, target), stepped.frame(k));
+      }
+    }
+    // Back in time and forward again: the same frames.
+    seeker.set_tick(5);
+    LineSampler fresh = make(40, 0.537, dk, 97, 64);
+    fresh.step(5);
+    for (uint32_t k = 0; k < 40; ++k) EXPECT_EQ(seeker.frame(k), fresh.frame(k));
+    // A cursor from any tick follows frame_at.
+    LineSampler::Cursor c = seeker.cursor(7, cycle - 30);
+    for (int i = 0; i < 100; ++i, c.next()) ASSERT_EQ(c.frame(), seeker.frame_at(7, c.tick())) << i;
+  }
+  // Far ticks cost the same as near ones and stay in the segment.
+  LineSampler far = make(8, 0.5, 20);
+  far.set_tick(kMaxTick);
+  for (uint32_t k = 0; k < 8; ++k) EXPECT_LT(far.frame(k), 400u);
+  EXPECT_GT(far.steps(0), int64_t(kMaxTick / 4));
 }
 
 TEST(LineSampler, ExtremeRates) {

@@ -1,10 +1,20 @@
+// Spray (spray.hpp): thrown-spray sources, births at per-line thresholds, several sprites per
+// source with random lifespans, ballistic flight with drag, and the belt defect measured on
+// a wave instance's output.
+#include "spray.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <complex>
 #include <cstdio>
+#include <numbers>
 #include <vector>
 
-#include "spray.hpp"
+#include "breakwave/wave_instance.hpp"
+#include "instance_helpers.hpp"
+#include "line_sampler.hpp"
 #include "synthetic_asset.hpp"
 
 namespace breakwave {
@@ -12,10 +22,54 @@ namespace {
 
 constexpr double kTick = 1.0 / 60;
 
-SpraySystem make(const SpraySettings& s, uint32_t lines = 16, size_t max_splash = 256, double time_scale = 1) {
-  auto r = SpraySystem::create(s, lines, max_splash, 42, kTick, time_scale);
-  EXPECT_TRUE(r.ok()) << r.status().message();
-  return std::move(r).value();
+// A flat-bottomed flume (ground at y = 0, still water at 0.3 m) whose every frame holds `splash`.
+std::shared_ptr<const Asset> flume(std::vector<SplashParticle> splash, uint32_t frames = 60) {
+  AssetData d;
+  d.meta.particle_spacing = 0.01;
+  d.meta.frame_interval = 1.0 / 60;
+  d.meta.domain_max = {4, 1};
+  d.meta.still_water_level = 0.3;
+  d.ground_profile = {{0, 0}, {4, 0}};
+  d.frames.resize(frames);
+  for (AssetFrame& f : d.frames) {
+    f.outline = {{0, 0.3f}, {4, 0.3f}};
+    f.splash = splash;
+  }
+  return Asset::from_data(std::move(d)).value();
+}
+
+struct Rig {
+  LineSampler sampler;
+  SpraySystem spray;
+};
+
+Rig make_rig(const Asset& asset, const SpraySettings& s, uint32_t lines = 16) {
+  LineSamplerSettings ls;
+  ls.lines = lines;
+  ls.frames = uint32_t(asset.frame_count());
+  ls.ds = 1.0;  // one stored frame a tick
+  ls.noise.amplitude = 0;
+  auto sampler = LineSampler::create(ls);
+  EXPECT_TRUE(sampler.ok());
+  SpraySystem::Placement p;
+  p.tick_seconds = kTick;
+  auto spray = SpraySystem::create(s, asset, lines, 42, p);
+  EXPECT_TRUE(spray.ok()) << spray.status().message();
+  return {std::move(sampler).value(), std::move(spray).value()};
+}
+
+std::vector<SpraySprite> sprites(const Rig& r, uint32_t line, uint64_t tick) {
+  std::vector<SpraySprite> out(r.spray.count_line(r.sampler, line, tick));
+  r.spray.emit_line(r.sampler, line, tick, 0.0f, 1.0f, out.data(), uint32_t(out.size()));
+  return out;
+}
+
+// A droplet that appears in frame 10 (absent before): born on the line that reaches frame 10.
+std::shared_ptr<const Asset> one_droplet(float density, float vx, float vy) {
+  AssetData d = flume({}, 40)->data();
+  for (uint32_t f = 10; f < 40; ++f)
+    d.frames[f].splash = {{7, 1.0f + 0.01f * float(f - 10), 0.5f, density, vx, vy}};
+  return Asset::from_data(std::move(d)).value();
 }
 
 TEST(Spray, MoreSpritesTheFasterTheSourceMoves) {
@@ -29,134 +83,205 @@ TEST(Spray, MoreSpritesTheFasterTheSourceMoves) {
     prev = n;
   }
   EXPECT_GT(spray_sprites_for_speed(s, 4.0f), spray_sprites_for_speed(s, 0.1f));
-  // Through the system: particles of rising speed, all below every threshold.
-  std::vector<SplashParticle> splash;
-  for (uint32_t i = 0; i < 20; ++i) splash.push_back({i, 1.0f, 1.0f, 0.1f, 0.2f * float(i)});
-  SpraySystem sys = make(s);
-  const uint32_t total = sys.update_line(0, FrameView{{}, splash}, 0, false);
-  const auto em = sys.emitters(0);
-  ASSERT_EQ(em.size(), 20u);
-  uint32_t sum = 0;
-  for (size_t i = 0; i < em.size(); ++i) {
-    if (i) {
-      EXPECT_GE(em[i].sprites, em[i - 1].sprites);
-    }
-    sum += em[i].sprites;
-  }
-  EXPECT_EQ(total, sum);
-  EXPECT_GT(em.back().sprites, em.front().sprites);
+  // Through the system: a slow and a fast droplet, born at frame 10 (tick 10 at ds = 1).
+  const auto a = one_droplet(0.1f, 0.6f, 0.0f), b = one_droplet(0.1f, 4.0f, 0.0f);
+  const Rig slow = make_rig(*a, s, 1), fast = make_rig(*b, s, 1);
+  EXPECT_EQ(slow.spray.count_line(slow.sampler, 0, 10), spray_sprites_for_speed(s, 0.6f));
+  EXPECT_EQ(fast.spray.count_line(fast.sampler, 0, 10), spray_sprites_for_speed(s, 4.0f));
+  EXPECT_EQ(slow.spray.count_line(slow.sampler, 0, 9), 0u) << "not born yet";
 }
 
-TEST(Spray, LifespansWithinRangeThenWaterColourAgain) {
+TEST(Spray, OnlyThrownSpraySourcesNotFilmOrDrips) {
+  // One thrown droplet, one slow drip, one fast particle on the sand (run-up film).
+  auto a = flume({{1, 1.0f, 0.5f, 0.5f, 2.0f, 1.0f},
+                  {2, 1.5f, 0.5f, 0.5f, 0.1f, 0.0f},
+                  {3, 2.0f, 0.005f, 0.5f, 2.0f, 0.0f}});
+  const Rig r = make_rig(*a, SpraySettings{});
+  ASSERT_EQ(r.spray.sources(0).size(), 1u);
+  EXPECT_EQ(r.spray.sources(0)[0].id, 1u);
+}
+
+TEST(Spray, PerLineThresholdsDecide) {
   SpraySettings s;
-  s.lifespan_min = 0.5f;
-  s.lifespan_max = 1.0f;
-  const double time_scale = 2.0;  // world_scale 4
-  SpraySystem sys = make(s, 16, 256, time_scale);
-  std::vector<SplashParticle> splash;
-  for (uint32_t i = 0; i < 200; ++i) splash.push_back({i, 0.01f * float(i), 1.0f, 0.1f, 1.0f});
-  const FrameView frame{{}, splash};
-  double lo = 1e9, hi = 0;
-  for (uint32_t k = 0; k < 16; ++k) {
-    sys.update_line(k, frame, 1000, false);
-    for (const auto& e : sys.emitters(k)) {
-      lo = std::min(lo, double(e.life_ticks));
-      hi = std::max(hi, double(e.life_ticks));
+  s.threshold_min = 0.5f;
+  s.threshold_max = 0.9f;
+  auto a = one_droplet(0.7f, 1.0f, 1.0f);
+  const Rig r = make_rig(*a, s, 64);
+  int born = 0, not_born = 0;
+  for (uint32_t k = 0; k < 64; ++k) {
+    const uint32_t n = r.spray.count_line(r.sampler, k, 12);  // all lines reach frame 10 at tick 10
+    if (r.spray.threshold(k) > 0.7f) {
+      EXPECT_GT(n, 0u) << "line " << k << " threshold " << r.spray.threshold(k);
+      ++born;
+    } else {
+      EXPECT_EQ(n, 0u) << "line " << k << " threshold " << r.spray.threshold(k);
+      ++not_born;
     }
   }
-  EXPECT_GE(lo, std::floor(0.5 * time_scale / kTick));
-  EXPECT_LE(hi, std::ceil(1.0 * time_scale / kTick));
-  EXPECT_GT(hi - lo, 0.5 * (1.0 - 0.5) * time_scale / kTick) << "lifespans are random, not one value";
-  // Long after the longest lifespan every source is drawn once, in water colour.
-  const uint64_t late = 1000 + uint64_t(std::ceil(1.0 * time_scale / kTick)) + 1;
-  const uint32_t n = sys.update_line(3, frame, late, false);
-  ASSERT_EQ(n, 200u);
-  std::vector<SpraySprite> out(n);
-  sys.emit_line(3, frame, late, 0.5f, 1.0f, out.data());
-  for (const SpraySprite& sp : out) {
-    EXPECT_EQ(sp.r, s.water_colour[0]);
-    EXPECT_EQ(sp.a, s.water_colour[3]);
-  }
+  EXPECT_GT(born, 8);
+  EXPECT_GT(not_born, 8);
 }
 
-TEST(Spray, SpritesFollowTheirSourceParticle) {
+TEST(Spray, SpritesFlyBallisticallyWithDragAndDieByLifespan) {
   SpraySettings s;
-  SpraySystem sys = make(s);
-  std::vector<SplashParticle> a = {{7, 1.0f, 1.0f, 0.1f, 2.0f}}, b = {{7, 1.3f, 1.1f, 0.1f, 2.0f}};
-  sys.update_line(0, FrameView{{}, a}, 0, false);
-  const uint32_t n = sys.update_line(0, FrameView{{}, b}, 5, false);
-  ASSERT_GT(n, 1u);
-  EXPECT_EQ(sys.emitters(0)[0].birth_tick, 0u) << "same id: same emitter";
-  std::vector<SpraySprite> out(n);
-  sys.emit_line(0, FrameView{{}, b}, 5, 0.2f, 1.0f, out.data());
-  for (const SpraySprite& sp : out) {
-    EXPECT_NEAR(sp.x, 1.3f, 2 * s.spread);
-    EXPECT_NEAR(sp.y, 1.1f, 2 * s.spread);
-    EXPECT_EQ(sp.r, s.spray_colour[0]);
+  s.spread_speed = 0;
+  s.spread = 0;
+  s.drag = 1.0f;
+  s.lifespan_min = 0.3f;
+  s.lifespan_max = 0.6f;
+  auto a = one_droplet(0.1f, 2.0f, 3.0f);
+  const Rig r = make_rig(*a, s, 1);
+  // ds = 1 and no noise: line 0 reaches frame 10 at tick 10.
+  ASSERT_EQ(r.sampler.frame_at(0, 10), 10u);
+  const std::vector<SpraySprite> at_birth = sprites(r, 0, 10), later = sprites(r, 0, 25);
+  ASSERT_EQ(at_birth.size(), spray_sprites_for_speed(s, std::hypot(2.0f, 3.0f)));
+  const float t = 15 * float(kTick), e = (1 - std::exp(-t)) / 1.0f;
+  for (const SpraySprite& sp : later) {
+    // Flies on its own from where the source was born (x = 1.0), not with the source.
+    EXPECT_NEAR(sp.x, 1.0f + 2.0f * e, 1e-4f);
+    EXPECT_NEAR(sp.y, 0.5f + (3.0f + 9.81f) * e - 9.81f * t, 1e-4f);
+    EXPECT_NEAR(sp.vx, 2.0f * std::exp(-t), 1e-4f);
+    EXPECT_LT(sp.vy, 3.0f);
+    EXPECT_NEAR(std::fabs(sp.z), 0.0f, 0.5f * 0.02f + 1e-6f) << "starts within the line's spacing";
   }
+  EXPECT_LE(later.size(), at_birth.size());
+  // Lifespans are random in [0.3, 0.6] s: some die before others, all are gone after 0.6 s.
+  size_t alive_mid = sprites(r, 0, 10 + 27).size();
+  EXPECT_LT(alive_mid, at_birth.size());
+  EXPECT_EQ(sprites(r, 0, 10 + 37).size(), 0u);
+  // Sizes and opacities vary.
+  float smin = 1e9f, smax = 0, amin = 1e9f, amax = 0;
+  for (const SpraySprite& sp : at_birth)
+    smin = std::min(smin, sp.size), smax = std::max(smax, sp.size), amin = std::min(amin, sp.a),
+    amax = std::max(amax, sp.a);
+  EXPECT_GT(smax, smin * 1.1f);
+  EXPECT_GT(amax, amin * 1.05f);
 }
 
-// Mean Pearson correlation of the white-spray pattern (frame x particle) of neighbouring lines
-// that play the same frames: 1 would mean belts of identical spray along the crest.
-double neighbour_correlation(const SpraySettings& s) {
-  auto asset = testing::make_synthetic_asset();
-  SpraySystem sys = make(s, 16, asset->max_splash_particles());
-  std::vector<std::vector<float>> pattern(16);
-  for (uint32_t f = 0; f < asset->frame_count(); ++f) {
-    const uint64_t tick = 2 * f;
-    for (uint32_t k = 0; k < 16; ++k) {
-      sys.update_line(k, asset->frame(f), tick, false);
-      const auto em = sys.emitters(k);
-      size_t e = 0;
-      for (const SplashParticle& p : asset->frame(f).splash) {
-        while (e < em.size() && em[e].id < p.id) ++e;
-        const bool white = e < em.size() && em[e].id == p.id && tick - em[e].birth_tick < em[e].life_ticks;
-        pattern[k].push_back(white ? 1.0f : 0.0f);
-      }
-    }
-  }
-  double total = 0;
-  for (uint32_t k = 0; k + 1 < 16; ++k) {
-    const auto &x = pattern[k], &y = pattern[k + 1];
-    double mx = 0, my = 0;
-    for (size_t i = 0; i < x.size(); ++i) { mx += x[i]; my += y[i]; }
-    mx /= double(x.size()); my /= double(y.size());
-    double sxy = 0, sxx = 0, syy = 0;
-    for (size_t i = 0; i < x.size(); ++i) {
-      sxy += (x[i] - mx) * (y[i] - my); sxx += (x[i] - mx) * (x[i] - mx); syy += (y[i] - my) * (y[i] - my);
-    }
-    total += sxx > 0 && syy > 0 ? sxy / std::sqrt(sxx * syy) : 1.0;
-  }
-  return total / 15;
-}
-
-TEST(Spray, NeighbouringLinesDoNotSpawnAlike) {
-  SpraySettings same;
-  same.threshold_min = same.threshold_max = 0.87f;
-  same.lifespan_min = same.lifespan_max = 0.8f;
-  const double r_default = neighbour_correlation(SpraySettings{}), r_same = neighbour_correlation(same);
-  std::printf("spawn-pattern correlation of neighbouring lines: random thresholds and lifespans %.3f, "
-              "one threshold and lifespan %.3f\n", r_default, r_same);
-  EXPECT_GT(r_same, 0.99) << "the measure sees belts when lines are alike";
-  // "Not the same": clearly below the identical-lines value. Lines of an instance also play
-  // different frames (their phases differ), which lowers it further; this isolates the
-  // per-line threshold and lifespan draws.
-  EXPECT_LT(r_default, 0.9);
-}
-
-TEST(Spray, RestartDropsEmittersAndBadSettingsAreRefused) {
-  SpraySystem sys = make(SpraySettings{});
-  std::vector<SplashParticle> a = {{1, 0, 0, 0.1f, 1}, {2, 0, 0, 0.1f, 1}};
-  sys.update_line(0, FrameView{{}, a}, 0, false);
-  sys.update_line(0, FrameView{{}, a}, 100, true);
-  EXPECT_EQ(sys.emitters(0)[0].birth_tick, 100u);
+TEST(Spray, BadSettingsAreRefused) {
+  auto a = flume({});
+  SpraySystem::Placement p;
   SpraySettings bad;
   bad.threshold_min = 1.0f;
   bad.threshold_max = 0.5f;
-  EXPECT_FALSE(SpraySystem::create(bad, 4, 10, 1, kTick, 1).ok());
+  EXPECT_FALSE(SpraySystem::create(bad, *a, 4, 1, p).ok());
   bad = {};
   bad.max_sprites_per_particle = 0;
-  EXPECT_FALSE(SpraySystem::create(bad, 4, 10, 1, kTick, 1).ok());
+  EXPECT_FALSE(SpraySystem::create(bad, *a, 4, 1, p).ok());
+  bad = {};
+  bad.lifespan_max = 11;  // beyond the history a build may walk
+  EXPECT_FALSE(SpraySystem::create(bad, *a, 4, 1, p).ok());
+  bad = {};
+  bad.drag = -1;
+  EXPECT_FALSE(SpraySystem::create(bad, *a, 4, 1, p).ok());
+}
+
+// --- the belt defect, measured on a wave instance's output ---------------------------------
+//
+// Sprites line up in rows across the lines ("belts") when neighbouring lines throw the same
+// spray at the same places. Two measures over many frames, both 0 for spray with no line
+// pattern and 1 for exact copies on every line:
+//  A. slab correlation: sprites binned by z into slabs one line spacing wide (centred on the
+//     lines) and by (x, y) into cells one sprite size wide; the Pearson correlation of the
+//     cell counts of neighbouring slabs over all frames and cells, averaged over slab pairs.
+//  B. z coherence: |mean of exp(2 pi i z / spacing)| over all sprites: how strongly the
+//     sprites' z positions cluster at the line positions.
+
+struct BeltMeasures {
+  double slab_correlation = 0, z_coherence = 0;
+  size_t sprites = 0;
+};
+
+BeltMeasures measure_belts(const std::shared_ptr<const Asset>& asset, const WaveSettings& s,
+                           int frames) {
+  auto w = testing::make_instance(asset, s);
+  const float spacing = s.line_spacing * s.world_scale, cell = s.spray.size * s.world_scale;
+  const uint32_t slabs = s.lines;
+  std::vector<std::vector<float>> count(slabs);
+  std::complex<double> phase = 0;
+  size_t total = 0;
+  FrameGeometry g;
+  // Cells of the crest region: x, y bounded by the domain.
+  const float x0 = asset->metadata().domain_min.x * s.world_scale,
+              y0 = asset->metadata().domain_min.y * s.world_scale;
+  const int nx = int((asset->metadata().domain_max.x * s.world_scale - x0) / cell) + 1;
+  const int ny = int((asset->metadata().domain_max.y * s.world_scale - y0) / cell) + 1;
+  std::vector<std::vector<float>> frame_count(slabs, std::vector<float>(size_t(nx) * size_t(ny)));
+  for (int f = 0; f < frames; ++f) {
+    w->advance(1.0 / 30);
+    w->build(View{}, g);
+    for (auto& c : frame_count) std::fill(c.begin(), c.end(), 0.0f);
+    for (const SpraySprite& sp : g.sprites) {
+      phase += std::polar(1.0, 2 * std::numbers::pi * double(sp.z) / double(spacing));
+      ++total;
+      const long k = std::lround(sp.z / spacing);
+      const int ix = int((sp.x - x0) / cell), iy = int((sp.y - y0) / cell);
+      if (k < 0 || k >= long(slabs) || ix < 0 || ix >= nx || iy < 0 || iy >= ny) continue;
+      frame_count[size_t(k)][size_t(iy) * size_t(nx) + size_t(ix)] += 1;
+    }
+    // Only the cells some slab uses this frame, so empty sky does not dilute the measure.
+    for (size_t c = 0; c < frame_count[0].size(); ++c) {
+      bool any = false;
+      for (uint32_t k = 0; k < slabs && !any; ++k) any = frame_count[k][c] > 0;
+      if (any)
+        for (uint32_t k = 0; k < slabs; ++k) count[k].push_back(frame_count[k][c]);
+    }
+  }
+  BeltMeasures m;
+  m.sprites = total;
+  m.z_coherence = total ? std::abs(phase) / double(total) : 0;
+  double sum = 0;
+  int pairs = 0;
+  for (uint32_t k = 0; k + 1 < slabs; ++k) {
+    const std::vector<float>&a = count[k], &b = count[k + 1];
+    double ma = 0, mb = 0;
+    for (size_t i = 0; i < a.size(); ++i) ma += a[i], mb += b[i];
+    ma /= double(a.size());
+    mb /= double(b.size());
+    double sab = 0, saa = 0, sbb = 0;
+    for (size_t i = 0; i < a.size(); ++i)
+      sab += (a[i] - ma) * (b[i] - mb), saa += (a[i] - ma) * (a[i] - ma),
+          sbb += (b[i] - mb) * (b[i] - mb);
+    if (saa > 0 && sbb > 0) {
+      sum += sab / std::sqrt(saa * sbb);
+      ++pairs;
+    }
+  }
+  m.slab_correlation = pairs ? sum / pairs : 0;
+  return m;
+}
+
+WaveSettings belt_settings() {
+  WaveSettings s = default_wave_settings();
+  s.lines = 32;
+  return s;
+}
+
+TEST(Spray, NoBeltsAcrossTheLines) {
+  auto asset = testing::make_synthetic_asset();
+  const BeltMeasures m = measure_belts(asset, belt_settings(), 150);
+  std::printf(
+      "belt measures (synthetic asset, 32 lines, 150 frames, %zu sprites): slab correlation "
+      "%.3f, z coherence %.3f\n",
+      m.sprites, m.slab_correlation, m.z_coherence);
+  ASSERT_GT(m.sprites, 1000u);
+  EXPECT_LT(m.slab_correlation, 0.3);
+  EXPECT_LT(m.z_coherence, 0.3);
+}
+
+TEST(Spray, TheBeltMeasureSeesCopiedLines) {
+  // Every line plays the same frames (no noise), with one threshold and one lifespan and no
+  // kicks: the lines throw copies, which measure A must see.
+  WaveSettings s = belt_settings();
+  s.noise.amplitude = 0;
+  s.spray.threshold_min = s.spray.threshold_max = 0.87f;
+  s.spray.lifespan_min = s.spray.lifespan_max = 0.8f;
+  s.spray.spread = s.spray.spread_speed = 0;
+  s.spray.max_sprites_per_particle = 1;
+  const BeltMeasures m = measure_belts(testing::make_synthetic_asset(), s, 60);
+  std::printf("belt measures with copied lines: slab correlation %.3f, z coherence %.3f\n",
+              m.slab_correlation, m.z_coherence);
+  EXPECT_GT(m.slab_correlation, 0.6);
 }
 
 }  // namespace

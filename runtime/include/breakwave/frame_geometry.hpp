@@ -14,11 +14,13 @@ struct SurfaceVertex {
   float foam;         // 0 = clear water, 1 = full foam
 };
 
-// One spray sprite (32 bytes).
+// One spray sprite (44 bytes). Draw it soft (a round falloff), optionally stretched along its
+// velocity (motion blur). Opacity already fades over the sprite's life.
 struct SpraySprite {
   float x, y, z;      // world position [m]
   float size;         // world-space diameter [m]
   float r, g, b, a;   // colour and opacity
+  float vx, vy, vz;   // world velocity [m/s]
 };
 
 // Per-frame counts and the time of each build phase [ms], filled by build().

@@ -61,8 +61,16 @@ class WaveInstance {
   static Result<WaveInstancePtr> create(std::shared_ptr<const Asset> asset,
                                         const WaveSettings& settings);
   ~WaveInstance();
-  // Moves playback on by `seconds` (>= 0, at most 600 per call).
+  // Moves playback on by `seconds` (>= 0), in O(lines) however far.
   Status advance(double seconds);
+  // Exact time: jumps to playback time `seconds` (>= 0, forward or back) in O(lines). The
+  // state is the one advancing from 0 to `seconds` gives, bit for bit, and what a build shows
+  // (mesh, foam, spray) depends only on that time, not on earlier builds.
+  Status set_time(double seconds);
+  void reset();  // back to time 0
+  // Level of detail between frames (not during a build): the thinning distance takes effect
+  // at the next build; a new decimation tolerance re-decimates every stored outline once.
+  Status set_lod(const LodSettings& lod);
   // Builds the frame for `view` into `out` (all stages on the calling thread).
   Status build(const View& view, FrameGeometry& out);
   // The same on `threads` threads: the caller's plus threads - 1 of a small pool the instance

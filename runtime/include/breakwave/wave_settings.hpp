@@ -19,18 +19,25 @@ enum class TilingWeights {
   arc_length,  // plain normalised edge length, for comparison
 };
 
+// Spray (the seed paper's sec. 4; runtime/src/spray.hpp has the model). A build's sprites are a
+// function of (asset, settings, time): each line's history is replayed, not stored.
+// Lengths and speeds are asset units (x world_scale, x sqrt(world_scale) at playback).
 struct SpraySettings {
   bool enabled = true;
-  float threshold_min = 0.80f;  // per-line n/n0 threshold, uniform in [min, max]
-  float threshold_max = 0.95f;
-  float sprites_per_speed = 1.5f;         // extra sprites per m/s of source speed (asset units)
+  float threshold_min = 0.80f;     // per-line n/n0 threshold, uniform in [min, max]: a source is
+  float threshold_max = 0.95f;     //   born on a line when its n/n0 falls below the line's value
+  float sprites_per_speed = 1.5f;  // extra sprites per m/s of source speed
   uint32_t max_sprites_per_particle = 8;  // 1 .. 64
-  float lifespan_min = 0.4f;              // [s] asset time, x sqrt(world_scale) at playback
-  float lifespan_max = 1.5f;
-  float size = 0.012f;    // sprite diameter [m] asset units, x world_scale
-  float spread = 0.015f;  // sprites scatter this far around the source [m]
-  std::array<float, 4> spray_colour{1.0f, 1.0f, 1.0f, 0.9f};
-  std::array<float, 4> water_colour{0.12f, 0.32f, 0.42f, 0.8f};
+  float lifespan_min = 0.4f;              // [s] asset time, random per sprite in [min, max];
+  float lifespan_max = 1.5f;              //   max <= 10 s (the history a build walks)
+  float size = 0.012f;                    // mean sprite diameter [m]; each is 0.5 .. 1.5 x this
+  float spread = 0.015f;                  // sprites start this far (x, y) around the source [m]
+  float spread_speed = 0.3f;   // [m/s] random kick added to each sprite's velocity, x, y and z
+  float drag = 2.0f;           // [1/s] linear air drag on a flying sprite (0 = none)
+  float min_speed = 0.5f;      // [m/s] slower candidates are drips or film, not thrown spray
+  float min_clearance = 2.0f;  // [particle spacings] candidates closer to the ground are
+                               //   run-up film on the sand, not spray
+  std::array<float, 4> spray_colour{1.0f, 1.0f, 1.0f, 0.9f};  // alpha: the most opaque sprite
   uint32_t max_sprites = 262144;  // cap on sprites per frame (buffer size)
 };
 
