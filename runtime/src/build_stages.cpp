@@ -222,19 +222,20 @@ void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker:
 }
 
 // Spray is replayed from each line's history (spray.hpp), so it does not matter which lines
-// were built before, how often, or on how many threads.
+// were built before, how often, or on how many threads. One pass simulates each built line
+// into its own slot of the scratch (max_sprites / lines built each), the plan places the
+// lines back to back, and the emit stage copies them there.
 void WaveInstance::Impl::stage_spray_update(uint32_t begin, uint32_t end) {
   const uint64_t tick = sampler.tick();
+  const uint32_t slot = sprite_slot();
   for (uint32_t b = begin; b < end; ++b)
-    sprite_count[b] = spray.count_line(sampler, built[b], tick);
+    sprite_count[b] = spray.emit_line(sampler, built[b], tick, line_z(b), scale,
+                                      sprite_scratch.data() + size_t(b) * slot, slot);
 }
 
 void WaveInstance::Impl::stage_spray_plan(FrameGeometry& out) {
-  // Whole lines past the sprite cap are left out (a line's sprites are written together).
   uint32_t total = 0;
-  const uint32_t cap = settings.spray.enabled ? settings.spray.max_sprites : 0;
   for (uint32_t b = 0; b < built_count; ++b) {
-    if (total + uint64_t(sprite_count[b]) > cap) sprite_count[b] = 0;
     sprite_base[b] = total;
     total += sprite_count[b];
   }
@@ -243,11 +244,10 @@ void WaveInstance::Impl::stage_spray_plan(FrameGeometry& out) {
 }
 
 void WaveInstance::Impl::stage_spray_emit(uint32_t begin, uint32_t end, FrameGeometry& out) {
-  const uint64_t tick = sampler.tick();
+  const uint32_t slot = sprite_slot();
   for (uint32_t b = begin; b < end; ++b)
-    if (sprite_count[b])
-      spray.emit_line(sampler, built[b], tick, line_z(b), scale,
-                      out.sprites.data() + sprite_base[b], sprite_count[b]);
+    std::copy_n(sprite_scratch.data() + size_t(b) * slot, sprite_count[b],
+                out.sprites.data() + sprite_base[b]);
 }
 
 void WaveInstance::run_stage(uint32_t stage, uint32_t begin, uint32_t end, BuildWorker& worker,

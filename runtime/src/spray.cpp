@@ -96,8 +96,9 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Ass
       s.thresholds_[k] =
           float(settings.threshold_min + u * (settings.threshold_max - settings.threshold_min));
     }
-    // Thrown-spray sources of each stored frame, with the n/n0 the same particle had in the
-    // frame before (the loop is seamless: frame 0 follows the last one).
+    // Thrown-spray sources of each stored frame that some line may see being born there, with
+    // the n/n0 the same particle had in the frame before (the loop is seamless: frame 0
+    // follows the last one).
     const size_t F = asset.frame_count();
     const float clearance = settings.min_clearance * float(asset.metadata().particle_spacing);
     s.first_.resize(F + 1);
@@ -114,6 +115,10 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Ass
         const float prev = j < before.size() && before[j].id == p.id
                                ? before[j].density_ratio
                                : std::numeric_limits<float>::infinity();
+        // Kept only if some line's threshold lies in (n/n0 now, n/n0 before]: a possible birth.
+        if (!(p.density_ratio < settings.threshold_max && prev >= settings.threshold_min &&
+              p.density_ratio < prev))
+          continue;
         s.sources_.push_back({p.id, p.x, p.y, p.vx, p.vy, p.density_ratio, prev});
       }
     }
@@ -141,6 +146,14 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
     if (to == from) continue;
     const uint64_t born = cur.tick();
     const float age = float(double(tick - born) * asset_per_tick);  // [s] asset time
+    // Ballistic with linear drag c, v' = -g - c v: the same flight for every sprite born now.
+    float decay = 1, reach = age, y_fall = 0.5f * kGravity * age * age, vy_drop = kGravity * age;
+    if (c > 1e-4f) {
+      decay = std::exp(-c * age);
+      reach = (1 - decay) / c;
+      y_fall = kGravity * (age - reach) / c;
+      vy_drop = kGravity / c * (1 - decay);
+    }
     // Births in each stored frame passed on the way (the last few when a line races).
     const uint32_t passed = std::min((to + F - from) % F, kMaxBirthFramesPerTick);
     for (uint32_t back = passed; back-- > 0;) {
@@ -159,25 +172,16 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
           const float vx = src.vx + st.spread_speed * (2 * kick.a - 1);
           const float vy = src.vy + st.spread_speed * (2 * kick.b - 1);
           const float vz = st.spread_speed * (2 * kick.c - 1);
-          // Ballistic with linear drag c: v' = -g - c v.
-          float decay = 1, reach = age, y_fall = 0.5f * kGravity * age * age;
-          if (c > 1e-4f) {
-            decay = std::exp(-c * age);
-            reach = (1 - decay) / c;
-            y_fall = kGravity * (age - reach) / c;
-          }
           const float y0 = src.y + st.spread * (at.b - 0.5f);
           const float y = y0 + vy * reach - y_fall;
           if (y < std::min(y0, floor_y_)) continue;  // back in the water
-          const float vy_now =
-              c > 1e-4f ? (vy + kGravity / c) * decay - kGravity / c : vy - kGravity * age;
           Sprite sp;
           sp.x = src.x + st.spread * (at.a - 0.5f) + vx * reach;
           sp.y = y;
           // The line stands for the crest over one spacing: start anywhere across it.
           sp.dz = placement_.line_spacing * (at.c - 0.5f) + vz * reach;
           sp.vx = vx * decay;
-          sp.vy = vy_now;
+          sp.vy = vy * decay - vy_drop;
           sp.vz = vz * decay;
           sp.size = 0.5f + life.b;                                   // 0.5 .. 1.5 x size
           sp.alpha = (0.5f + 0.5f * life.c) * (1 - age / lifespan);  // fades as it dies
@@ -194,8 +198,8 @@ uint32_t SpraySystem::count_line(const LineSampler& sampler, uint32_t line, uint
   return n;
 }
 
-void SpraySystem::emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z,
-                            float scale, SpraySprite* out, uint32_t capacity) const {
+uint32_t SpraySystem::emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z,
+                                float scale, SpraySprite* out, uint32_t capacity) const {
   const float size = settings_.size * scale;
   const float vscale = float(scale / placement_.time_scale);  // Froude: v x sqrt(lambda)
   const auto& c = settings_.spray_colour;
@@ -205,6 +209,7 @@ void SpraySystem::emit_line(const LineSampler& sampler, uint32_t line, uint64_t 
     out[n++] = {s.x * scale, s.y * scale,    z + s.dz * scale, size * s.size, c[0],         c[1],
                 c[2],        c[3] * s.alpha, s.vx * vscale,    s.vy * vscale, s.vz * vscale};
   });
+  return n;
 }
 
 }  // namespace breakwave

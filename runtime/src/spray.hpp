@@ -42,7 +42,8 @@ constexpr float kMaxSprayLifespan = 10.0f;
 
 class SpraySystem {
  public:
-  // A thrown-spray source in one stored frame (asset units).
+  // A thrown-spray source in one stored frame that is born there on the lines whose threshold
+  // lies in (density_ratio, previous_density_ratio] (asset units).
   struct Source {
     uint32_t id;
     float x, y, vx, vy;
@@ -67,10 +68,10 @@ class SpraySystem {
   uint32_t history_ticks() const { return history_ticks_; }
   // The sprites line k shows at `tick` (what emit_line writes).
   uint32_t count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const;
-  // Writes line k's sprites at `tick` (at most `capacity`), world units: lengths x scale,
-  // z from the line's place `z`.
-  void emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z, float scale,
-                 SpraySprite* out, uint32_t capacity) const;
+  // Writes line k's sprites at `tick` (at most `capacity`; returns how many), world units:
+  // lengths x scale, z from the line's place `z`.
+  uint32_t emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z, float scale,
+                     SpraySprite* out, uint32_t capacity) const;
   const SpraySettings& settings() const { return settings_; }
 
  private:

@@ -31,6 +31,14 @@ Status validate_lod(const LodSettings& lod) {
   return {};
 }
 
+// A playback time or span: a number in [0, limit].
+Status check_seconds(const char* what, double seconds, double limit) {
+  if (std::isfinite(seconds) && seconds >= 0 && seconds <= limit) return {};
+  return Status(
+      StatusCode::invalid_argument,
+      std::string(what) + ": seconds must be a number in [0, " + std::to_string(limit) + "]");
+}
+
 Status validate(const WaveSettings& s) {
   const auto bad = [](std::string m) { return Status(StatusCode::invalid_argument, std::move(m)); };
   if (s.lines < 1 || s.lines > 65536) return bad("lines must be in [1, 65536]");
@@ -192,6 +200,7 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     for (uint32_t i = 0; i < m.buffer_vertices; ++i) m.identity[i] = i;
     m.sprite_count.resize(n);
     m.sprite_base.resize(n);
+    m.sprite_scratch.resize(settings.spray.enabled ? settings.spray.max_sprites : 0);
     m.serial.impl_->reserve(m.buffer_vertices);
     return inst;
   } catch (const std::bad_alloc&) {
@@ -202,9 +211,7 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
 Status WaveInstance::advance(double seconds) {
   Impl& m = *impl_;
   const double limit = double(kMaxTick) * m.tick_seconds;
-  if (!std::isfinite(seconds) || seconds < 0 || seconds > limit)
-    return Status(StatusCode::invalid_argument,
-                  "advance: seconds must be a number in [0, " + std::to_string(limit) + "]");
+  if (Status st = check_seconds("advance", seconds, limit); !st.ok()) return st;
   const auto t0 = Clock::now();
   // Integer ticks plus a remainder below one tick: no float accumulates over hours. The
   // 1e-9 absorbs the round-off of seconds * tick_hz for steps that are whole ticks.
@@ -222,9 +229,7 @@ Status WaveInstance::advance(double seconds) {
 Status WaveInstance::set_time(double seconds) {
   Impl& m = *impl_;
   const double limit = double(kMaxTick) * m.tick_seconds;
-  if (!std::isfinite(seconds) || seconds < 0 || seconds > limit)
-    return Status(StatusCode::invalid_argument,
-                  "set_time: seconds must be a number in [0, " + std::to_string(limit) + "]");
+  if (Status st = check_seconds("set_time", seconds, limit); !st.ok()) return st;
   if (m.building) return Status(StatusCode::invalid_argument, "set_time: a build is in progress");
   const auto t0 = Clock::now();
   // The tick advance() reaches from 0 by steps that add up to `seconds` (the same rounding).

@@ -90,6 +90,10 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> prev_of, next_of;
   std::vector<const uint32_t*> prev_link, next_link;
   std::vector<uint32_t> sprite_count, sprite_base;
+  std::vector<SpraySprite> sprite_scratch;  // max_sprites: each built line's slot of it
+  uint32_t sprite_slot() const {
+    return built_count ? uint32_t(sprite_scratch.size() / built_count) : 0;
+  }
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
   bool building = false;
   uint64_t build_number = 0;  // counts begin_build calls; keys the workers' strip caches

@@ -1,6 +1,6 @@
 // The default beach, baked as shipped (no lid over the tank): its waves overturn on the slope
 // near the break point and nowhere over the flat bed, and its splash candidates are spray,
-// not the surface row.
+// not the surface row, and the runtime plays them as spray without belts across the lines.
 // About half a minute of CPU (11,000 solver steps).
 #include <gtest/gtest.h>
 
@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "../runtime/belt_measure.hpp"
 #include "breakwave/bake/bake_job.hpp"
 
 namespace breakwave::bake {
@@ -86,6 +87,11 @@ TEST(BeachValidation, OverturnsOnTheSlopeNeverOverTheFlatBedAndSplashIsSpray) {
   std::printf("splash candidates %.1f per frame; surface row about %.0f particles\n", candidates,
               surface_row);
   EXPECT_LT(candidates, 0.25 * surface_row);
+
+  // Spray played by the runtime from this asset: no belts across the lines (belt_measure.hpp).
+  auto asset = Asset::from_data(baked.value().asset);
+  ASSERT_TRUE(asset.ok()) << asset.status().message();
+  testing::expect_no_belts(asset.value(), "beach", 100);
 }
 
 }  // namespace

@@ -18,8 +18,8 @@ TEST(Splash, SelectsFluidOutsideTheBodyBelowTheLimitSortedById) {
   add_particle(f, ParticleType::fluid, 0, 0, 0, 0, 1.0f);      // bulk
   add_particle(f, ParticleType::fluid, 1, 2, 3, 4, 0.5f);      // spray
   add_particle(f, ParticleType::wall, 0, 0, 0, 0, 0.1f);       // wall: never spray
-  add_particle(f, ParticleType::fluid, 5, 6, -1, 0, 0.799f);   // just below the limit
-  add_particle(f, ParticleType::fluid, 5, 6, 0, 0, 0.8f);      // at it: not below
+  add_particle(f, ParticleType::fluid, 5, 6, -1, 0, 0.949f);   // just below the limit
+  add_particle(f, ParticleType::fluid, 5, 6, 0, 0, 0.95f);     // at it: not below
   add_particle(f, ParticleType::dummy, 0, 0, 0, 0, 0.0f);
   add_particle(f, ParticleType::fluid, 7, 7, 0, 0, 0.3f);      // low n/n0 but in the body: surface
   f.id = {40, 30, 20, 10, 5, 1, 50};  // solver order need not be id order
@@ -28,7 +28,7 @@ TEST(Splash, SelectsFluidOutsideTheBodyBelowTheLimitSortedById) {
   std::vector<SplashParticle> out;
   ASSERT_TRUE(select_splash(f, {}, body, out).ok());
   ASSERT_EQ(out.size(), 2u);
-  EXPECT_EQ(out[0], (SplashParticle{10, 5, 6, 0.799f, -1, 0}));
+  EXPECT_EQ(out[0], (SplashParticle{10, 5, 6, 0.949f, -1, 0}));
   EXPECT_EQ(out[1], (SplashParticle{30, 1, 2, 0.5f, 3, 4}));
 
   SplashSettings strict;

@@ -197,6 +197,24 @@ void BM_Frame_Parallel2(benchmark::State& state) {
 BENCHMARK(BM_Frame_Parallel2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Just writing the bytes a 256-line frame outputs (vertices, indices, sprites): the floor.
+// Exact time: set_time at 256 lines to a time near the start, an hour and 60,000 s in (the
+// seek that took 3.8 s by advancing), and a year in; each iteration seeks one tick further.
+void BM_SetTime(benchmark::State& state) {
+  WaveSettings s = default_wave_settings();
+  s.lines = 256;
+  auto r = WaveInstance::create(asset_with_spacing(0.02f), s);
+  if (!r) {
+    state.SkipWithError(r.status().message().c_str());
+    return;
+  }
+  double t = double(state.range(0));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(r.value()->set_time(t));
+    t += 1.0 / 60;
+  }
+}
+BENCHMARK(BM_SetTime)->Arg(1)->Arg(3600)->Arg(60000)->Arg(31536000)->Unit(benchmark::kMicrosecond);
+
 void BM_WriteFrameBytes(benchmark::State& state) {
   WaveSettings s;
   auto w = WaveInstance::create(asset_with_spacing(0.02f), s).value();

@@ -116,15 +116,7 @@ TEST(ExactTime, OneTwoAndThreeThreadsAndTheJobInterfaceAgree) {
   for (int f : {40, 120, 199}) {
     ASSERT_TRUE(w->set_time(double(f + 1) * kDt).ok());
     FrameGeometry jobs;
-    Result<BuildPlan> plan = w->begin_build(View{}, jobs);
-    ASSERT_TRUE(plan.ok());
-    BuildWorker a = w->make_worker(), b = w->make_worker();
-    for (uint32_t s = 0; s < plan->stage_count; ++s) {
-      const uint32_t n = plan->items[s], mid = n / 3;
-      w->run_stage(s, mid, n, b, jobs);
-      w->run_stage(s, 0, mid, a, jobs);
-    }
-    ASSERT_TRUE(w->end_build(jobs).ok());
+    testing::build_with_jobs(*w, View{}, jobs);
     EXPECT_EQ(geometry_hash(jobs), one[size_t(f)]) << "frame " << f;
   }
 }

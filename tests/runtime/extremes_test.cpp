@@ -137,3 +137,19 @@ TEST(Extremes, DegenerateOutlines) {
 
 }  // namespace
 }  // namespace breakwave
+
+namespace breakwave {
+namespace {
+
+// Result::value() of an error is a programming error: it stops the program with the message
+// (an assertion in debug builds, std::abort in release), never a bad_variant_access throw.
+TEST(ResultDeathTest, ValueOfAnErrorStopsWithTheMessage) {
+  GTEST_FLAG_SET(death_test_style, "threadsafe");
+  const Result<int> bad(StatusCode::invalid_argument, "lines must be in [1, 65536]");
+  EXPECT_DEATH((void)bad.value(), "Result::value\\(\\) of an error: lines must be in");
+  const Result<int> good(3);
+  EXPECT_EQ(good.value(), 3);
+}
+
+}  // namespace
+}  // namespace breakwave

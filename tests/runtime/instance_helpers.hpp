@@ -35,6 +35,19 @@ inline void expect_sane(const FrameGeometry& g) {
   EXPECT_EQ(g.stats.sprites, g.sprites.size());
 }
 
+// A build through the job interface, each stage split unevenly and its ranges run out of order.
+inline void build_with_jobs(WaveInstance& w, const View& view, FrameGeometry& out) {
+  Result<BuildPlan> plan = w.begin_build(view, out);
+  ASSERT_TRUE(plan.ok()) << plan.status().message();
+  BuildWorker a = w.make_worker(), b = w.make_worker();
+  for (uint32_t s = 0; s < plan->stage_count; ++s) {
+    const uint32_t n = plan->items[s], mid = n / 3;
+    w.run_stage(s, mid, n, b, out);
+    w.run_stage(s, 0, mid, a, out);
+  }
+  ASSERT_TRUE(w.end_build(out).ok());
+}
+
 // FNV-1a over the geometry, for determinism checks.
 inline uint64_t geometry_hash(const FrameGeometry& g) {
   uint64_t h = 1469598103934665603ull;

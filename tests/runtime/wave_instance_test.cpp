@@ -174,15 +174,7 @@ TEST(WaveInstance, ParallelAndJobBuildsMatchTheSerialBuild) {
     EXPECT_GT(st.tiling_ms + st.smoothing_ms + st.normals_ms + st.spray_ms, 0.0);
   }
   // The job interface, stages split into uneven ranges and run out of order within a stage.
-  Result<BuildPlan> plan = w->begin_build(View{}, jobs);
-  ASSERT_TRUE(plan.ok());
-  BuildWorker a = w->make_worker(), b = w->make_worker();
-  for (uint32_t s = 0; s < plan->stage_count; ++s) {
-    const uint32_t n = plan->items[s], mid = n / 3;
-    w->run_stage(s, mid, n, b, jobs);
-    w->run_stage(s, 0, mid, a, jobs);
-  }
-  ASSERT_TRUE(w->end_build(jobs).ok());
+  testing::build_with_jobs(*w, View{}, jobs);
   EXPECT_EQ(geometry_hash(serial), geometry_hash(jobs));
 }
 

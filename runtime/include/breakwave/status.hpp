@@ -1,6 +1,9 @@
 // Status and Result<T>: how the runtime reports failure. The runtime API never throws.
 #pragma once
 
+#include <cassert>
+#include <cstdio>
+#include <cstdlib>
 #include <string>
 #include <utility>
 #include <variant>
@@ -48,13 +51,25 @@ class Result {
     static_assert(sizeof(T) > 0);
     return ok() ? ok_status() : std::get<Status>(data_);
   }
-  T& value() & { return std::get<T>(data_); }
-  const T& value() const& { return std::get<T>(data_); }
-  T&& value() && { return std::get<T>(std::move(data_)); }
+  // value() of an error is a programming error: an assertion in debug builds, and in release
+  // a message on stderr and std::abort() (never an exception across the API).
+  T& value() & { return *checked(); }
+  const T& value() const& { return *checked(); }
+  T&& value() && { return std::move(*checked()); }
   T* operator->() { return &value(); }
   const T* operator->() const { return &value(); }
 
  private:
+  T* checked() const {
+    T* v = std::get_if<T>(const_cast<std::variant<T, Status>*>(&data_));
+    if (v == nullptr) {
+      std::fprintf(stderr, "breakwave: Result::value() of an error: %s\n",
+                   std::get<Status>(data_).message().c_str());
+      assert(!"Result::value() of an error");
+      std::abort();
+    }
+    return v;
+  }
   static const Status& ok_status() {
     static const Status s;  // immutable, so not a mutable global
     return s;

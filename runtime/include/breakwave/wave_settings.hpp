@@ -38,7 +38,8 @@ struct SpraySettings {
   float min_clearance = 2.0f;  // [particle spacings] candidates closer to the ground are
                                //   run-up film on the sand, not spray
   std::array<float, 4> spray_colour{1.0f, 1.0f, 1.0f, 0.9f};  // alpha: the most opaque sprite
-  uint32_t max_sprites = 262144;  // cap on sprites per frame (buffer size)
+  uint32_t max_sprites = 262144;  // cap on sprites per frame (buffer size, 44 bytes each): each
+                                  //   built line keeps at most max_sprites / lines built
 };
 
 struct SmoothingSettings {

@@ -38,7 +38,7 @@ struct BakeSettings {
   // Loop segment length, in wavemaker periods (scenes without a wavemaker: see loop.min_frames).
   LoopSettings loop;
   OutlineSettings outline;
-  float splash_max_density_ratio = 0.8f;
+  float splash_max_density_ratio = 0.95f;  // SplashSettings::max_density_ratio
   std::string bake_settings;  // stored in the asset's metadata (load_baked_scene fills it)
 };
 
