@@ -20,7 +20,7 @@ struct SpraySprite {
   float x, y, z;      // world position [m]
   float size;         // world-space diameter [m]
   float r, g, b, a;   // colour and opacity
-  float vx, vy, vz;   // world velocity [m/s]
+  float vx = 0, vy = 0, vz = 0;  // world velocity [m/s] (0 from writers that do not set it)
 };
 
 // Per-frame counts and the time of each build phase [ms], filled by build().
