@@ -228,7 +228,7 @@ void BM_WriteFrameBytes(benchmark::State& state) {
     for (size_t i = 0; i < copy.vertices.size(); ++i)
       copy.vertices[i] = {float(i), 0.5f, 0.25f, 0.0f, 1.0f, 0.0f, 0.0f};
     for (size_t i = 0; i < copy.indices.size(); ++i) copy.indices[i] = uint32_t(i);
-    std::memset(copy.sprites.data(), 0, copy.sprites.size() * sizeof(SpraySprite));
+    std::fill(copy.sprites.begin(), copy.sprites.end(), SpraySprite{});
     benchmark::DoNotOptimize(copy.vertices.data());
     benchmark::DoNotOptimize(copy.indices.data());
     benchmark::ClobberMemory();
