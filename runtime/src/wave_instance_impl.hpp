@@ -80,7 +80,9 @@ struct WaveInstance::Impl {
   // outline elsewhere too; see tiling.hpp): the leading run the merge may tile.
   std::vector<uint32_t> frame_clean_start;
   std::vector<uint32_t> frame_clean_end;  // first vertex of the trailing run of clean vertices
-  size_t max_vertices = 0;
+  size_t max_vertices = 0;                // the most vertices of any prepared (decimated) outline
+  size_t buffer_vertices = 0;      // per-line buffer size: the undecimated maximum, so set_lod
+                                   //   never outgrows the buffers sized at create
   std::vector<uint32_t> identity;  // 0, 1, 2, ...: the links between two copies of one frame
 
   // Placement (placement.cpp): each line's LineFrame. `placed` is false for the identity,
@@ -125,7 +127,10 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> prev_of, next_of;
   std::vector<const uint32_t*> prev_link, next_link;
   std::vector<uint32_t> sprite_count, sprite_base;
-  std::vector<uint32_t> last_frame;  // per line: the frame spray last saw (wrap detection)
+  std::vector<SpraySprite> sprite_scratch;  // max_sprites: each built line's slot of it
+  uint32_t sprite_slot() const {
+    return built_count ? uint32_t(sprite_scratch.size() / built_count) : 0;
+  }
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
   // Where the stages write vertices and indices: `out`'s vectors, or build_into's spans (then
   // `out` is span_sprites, which only collects the sprites).
@@ -183,6 +188,9 @@ struct WaveInstance::Impl {
     return lvl % 2 ? LineXY{qx.data() + vbase[b], qy.data() + vbase[b]}
                    : LineXY{px.data() + vbase[b], py.data() + vbase[b]};
   }
+
+  // Decimates, scales and boxes every stored frame's outline (create and set_lod).
+  void prepare_outlines(float decimation_tolerance);
 
   void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w);
   void link_nearest(uint32_t strip, const CrossEdge* edges, uint32_t count);

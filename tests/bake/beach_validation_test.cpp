@@ -1,6 +1,7 @@
 // The default beach, baked as shipped (no lid over the tank): its waves overturn on the slope
 // near the break point and nowhere over the flat bed, and its splash candidates are spray,
-// not the surface row, and its loop does not jump at the wrap.
+// not the surface row, its loop does not jump at the wrap, and the runtime plays them as spray
+// without belts across the lines.
 // About half a minute of CPU (11,000 solver steps).
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <set>
 #include <string>
 
+#include "../runtime/belt_measure.hpp"
 #include "breakwave/bake/bake_job.hpp"
 #include "seam_jump.hpp"
 
@@ -116,6 +118,11 @@ TEST(BeachValidation, OverturnsOnTheSlopeNeverOverTheFlatBedAndSplashIsSpray) {
     EXPECT_LT(after.ratio_rms(), before.ratio_rms());
     EXPECT_LT(after.ratio_max(), before.ratio_max());
   }
+
+  // Spray played by the runtime from this asset: no belts across the lines (belt_measure.hpp).
+  auto asset = Asset::from_data(baked.value().asset);
+  ASSERT_TRUE(asset.ok()) << asset.status().message();
+  testing::expect_no_belts(asset.value(), "beach", 100);
 }
 
 }  // namespace

@@ -14,7 +14,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <ctime>
 #include <map>
 #include <memory>
@@ -294,6 +293,24 @@ void BM_Frame_Parallel2(benchmark::State& state) {
 BENCHMARK(BM_Frame_Parallel2)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // Just writing the bytes a 256-line frame outputs (vertices, indices, sprites): the floor.
+// Exact time: set_time at 256 lines to a time near the start, an hour and 60,000 s in (the
+// seek that took 3.8 s by advancing), and a year in; each iteration seeks one tick further.
+void BM_SetTime(benchmark::State& state) {
+  WaveSettings s = default_wave_settings();
+  s.lines = 256;
+  auto r = WaveInstance::create(asset_with_spacing(0.02f), s);
+  if (!r) {
+    state.SkipWithError(r.status().message().c_str());
+    return;
+  }
+  double t = double(state.range(0));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(r.value()->set_time(t));
+    t += 1.0 / 60;
+  }
+}
+BENCHMARK(BM_SetTime)->Arg(1)->Arg(3600)->Arg(60000)->Arg(31536000)->Unit(benchmark::kMicrosecond);
+
 void BM_WriteFrameBytes(benchmark::State& state) {
   WaveSettings s;
   auto w = WaveInstance::create(asset_with_spacing(0.02f), s).value();
@@ -307,7 +324,7 @@ void BM_WriteFrameBytes(benchmark::State& state) {
     for (size_t i = 0; i < copy.vertices.size(); ++i)
       copy.vertices[i] = {float(i), 0.5f, 0.25f, 0.0f, 1.0f, 0.0f, 0.0f};
     for (size_t i = 0; i < copy.indices.size(); ++i) copy.indices[i] = uint32_t(i);
-    std::memset(copy.sprites.data(), 0, copy.sprites.size() * sizeof(SpraySprite));
+    std::fill(copy.sprites.begin(), copy.sprites.end(), SpraySprite{});
     benchmark::DoNotOptimize(copy.vertices.data());
     benchmark::DoNotOptimize(copy.indices.data());
     benchmark::ClobberMemory();

@@ -39,7 +39,7 @@ struct BakeSettings {
   // Loop segment length, in wavemaker periods (scenes without a wavemaker: see loop.min_frames).
   LoopSettings loop;
   OutlineSettings outline;
-  float splash_max_density_ratio = 0.8f;
+  float splash_max_density_ratio = 0.95f;  // SplashSettings::max_density_ratio
   // Stored frames crossfaded into the run-up to the loop's start (seam_blend.hpp); 0: none.
   uint32_t seam_blend_frames = 24;
   // Stored in the asset's metadata (load_baked_scene fills it); the bake appends a comment
