@@ -43,10 +43,23 @@ CreateCost estimate_create_cost(const Asset& asset, const WaveSettings& s) {
   c.build_bytes = add(
       add(mul(add(add(32 + 160, mul(24, n)), mul(sizeof(SurfaceVertex) + 24, n)), V), mul(48, M)),
       mul(64, n));
-  c.spray_bytes = add(mul(mul(2 * sizeof(SpraySystem::Emitter), n), M), mul(9, n));
-  c.noise_bytes = add(add(mul(12, mul(K, L)), mul(272, L)), mul(20, n));
-  c.sprite_bytes = s.spray.enabled ? mul(sizeof(SpraySprite), s.spray.max_sprites) : 0;
-  for (uint64_t b : {c.outline_bytes, c.build_bytes, c.spray_bytes, c.noise_bytes, c.sprite_bytes})
+  // The spray's sources of every stored frame (grown by push_back: under 4 x), per-line
+  // thresholds and the frame index; no per-line emitter state (the spray is stateless).
+  c.spray_bytes =
+      add(add(mul(4 * sizeof(SpraySystem::Source), asset.total_splash_particles()), mul(4, n)),
+          mul(4, F + 1));
+  // The fBm table (4 B an entry while the sampler is made) and the sampler's integer cumulative
+  // sums (8 B an entry), the synthesis scratch, per-line cursors.
+  c.noise_bytes = add(add(mul(12, mul(K, L + 1)), mul(272, L)), mul(36, n));
+  // The water queries' height grids (water_queries.cpp: 4 cells per vertex of the longest
+  // outline for every frame, at most 16 Mi floats) and each line's placement frame.
+  c.query_bytes =
+      add(mul(4, std::min<uint64_t>(mul(mul(4, std::max<uint64_t>(V, 1)), F), 16u << 20)),
+          mul(2 * 20, n));
+  // The build's sprite scratch (each built line's slot) and the output's sprites.
+  c.sprite_bytes = s.spray.enabled ? mul(2 * sizeof(SpraySprite), s.spray.max_sprites) : 0;
+  for (uint64_t b : {c.outline_bytes, c.build_bytes, c.spray_bytes, c.noise_bytes, c.sprite_bytes,
+                     c.query_bytes})
     c.bytes = add(c.bytes, b);
   return c;
 }
@@ -82,9 +95,10 @@ Status check_create_budget(const Asset& asset, const WaveSettings& s) {
     return refuse(StatusCode::out_of_memory,
                   "would allocate about " + mib(c.bytes) + " (outlines " + mib(c.outline_bytes) +
                       ", build buffers " + mib(c.build_bytes) + ", spray state " +
-                      mib(c.spray_bytes) + " for " + std::to_string(s.lines) + " lines x " +
-                      std::to_string(M) + " splash particles, noise " + mib(c.noise_bytes) +
-                      ", sprites " + mib(c.sprite_bytes) + "), over limits.max_create_bytes (" +
+                      mib(c.spray_bytes) + " for " +
+                      std::to_string(asset.total_splash_particles()) + " splash particles, noise " +
+                      mib(c.noise_bytes) + ", queries " + mib(c.query_bytes) + ", sprites " +
+                      mib(c.sprite_bytes) + "), over limits.max_create_bytes (" +
                       mib(lim.max_create_bytes) + ")");
 
   // Coordinates: every stored point lies within the domain grown by its margin (the asset

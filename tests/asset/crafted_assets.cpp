@@ -128,9 +128,9 @@ std::vector<CraftedFile> crafted_files() {
   add("zigzag-10k", zigzag_asset(10000), "");
   add("zigzag-40k", zigzag_asset(40000), "");
   add("dense-splash-20k", dense_splash_asset(20000, 20000), "");
-  d = one_frame(1);  // a tiny file: a million vertices and 2.6 million splash particles
+  d = one_frame(1);  // a tiny file: a million vertices and 1.3 million splash particles
   d.frames[0].outline.assign(1u << 20, Vec2f{0.5f, 0.5f});
-  d.frames[0].splash.assign(5u << 19, SplashParticle{7, 0.5f, 0.5f, 0.5f, 1.0f});
+  d.frames[0].splash.assign(5u << 18, SplashParticle{7, 0.5f, 0.5f, 0.5f, 1.0f, 0.0f});
   add("huge-counts", d, "");
   out.back().seed = false;  // decodes to 60 MB: too slow an input for the fuzzers
   return out;

@@ -143,7 +143,7 @@ TEST(CreateCost, HugeCountsAreRefusedNamingTheLimit) {
   const std::shared_ptr<const Asset> a = crafted("huge-counts");  // 891 bytes
   ASSERT_TRUE(a);
   EXPECT_EQ(a->max_outline_vertices(), 1u << 20);
-  EXPECT_EQ(a->max_splash_particles(), 5u << 19);
+  EXPECT_EQ(a->max_splash_particles(), 5u << 18);
   WaveSettings s;
   auto r = WaveInstance::create(a, s);
   ASSERT_FALSE(r.ok());
@@ -154,17 +154,23 @@ TEST(CreateCost, HugeCountsAreRefusedNamingTheLimit) {
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.status().message().find("limits.max_line_vertices"), std::string::npos)
       << r.status().message();
+  // At 4 lines the stateless spray keeps no per-line emitter state (the old code reserved
+  // 2 x lines x max splash emitters, 3.5 GB here), so the estimate is under the default limit
+  // and create pays it; with the limit below the estimate it is refused before allocating.
   s.lines = 4;
+  // The estimate counts the spray's sources of every stored frame (under 4 x their size as
+  // push_back grows them), a threshold per line and the frame index.
+  const CreateCost c = estimate_create_cost(*a, s);
+  EXPECT_EQ(c.spray_bytes, 4 * sizeof(SpraySystem::Source) * a->total_splash_particles() + 4 * 4 +
+                               4 * (a->frame_count() + 1));
+  EXPECT_LT(c.bytes, s.limits.max_create_bytes);
+  s.limits.max_create_bytes = c.bytes - 1;
   r = WaveInstance::create(a, s);
   ASSERT_FALSE(r.ok());
   EXPECT_EQ(r.status().code(), StatusCode::out_of_memory);
   EXPECT_NE(r.status().message().find("spray state"), std::string::npos) << r.status().message();
   EXPECT_NE(r.status().message().find("limits.max_create_bytes"), std::string::npos)
       << r.status().message();
-  // The estimate counts the spray system's emitters of today: 2 x lines x max splash.
-  const CreateCost c = estimate_create_cost(*a, s);
-  EXPECT_EQ(c.spray_bytes, 2 * 4 * uint64_t(5u << 19) * sizeof(SpraySystem::Emitter) + 9 * 4);
-  EXPECT_GT(c.bytes, s.limits.max_create_bytes);
   EXPECT_EQ(c.line_vertices, 4u << 20);
   s.limits.max_outline_vertices = 1000;
   EXPECT_NE(WaveInstance::create(a, s).status().message().find("limits.max_outline_vertices"),

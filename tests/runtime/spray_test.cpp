@@ -30,6 +30,7 @@ std::shared_ptr<const Asset> flume(std::vector<SplashParticle> splash, uint32_t 
   d.meta.frame_interval = 1.0 / 60;
   d.meta.domain_max = {4, 1};
   d.meta.still_water_level = 0.3;
+  d.meta.loop_end = frames;  // the stored frames are the loop [0, frames)
   d.ground_profile = {{0, 0}, {4, 0}};
   d.frames.resize(frames);
   for (AssetFrame& f : d.frames) {

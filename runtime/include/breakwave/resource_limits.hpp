@@ -31,7 +31,8 @@ struct ResourceLimits {
 // with n lines, V the largest outline of a frame and M the largest splash count of a frame.
 struct CreateCost {
   uint64_t line_vertices = 0;  // n V
-  uint64_t outline_bytes = 0, build_bytes = 0, spray_bytes = 0, noise_bytes = 0, sprite_bytes = 0;
+  uint64_t outline_bytes = 0, build_bytes = 0, spray_bytes = 0, noise_bytes = 0, sprite_bytes = 0,
+           query_bytes = 0;
   uint64_t bytes = 0;  // the sum
 };
 CreateCost estimate_create_cost(const Asset& asset, const WaveSettings& settings);
