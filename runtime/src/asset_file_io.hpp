@@ -19,8 +19,16 @@ Status read_whole_file(const std::string& path, std::vector<std::byte>& out);
 // and no temp file is left at each step. Production code passes none.
 enum class WriteFault { none, after_create, mid_write, before_rename };
 
-// Writes `bytes` to a temp file in the same directory, fsyncs it, renames it over `path`
-// and fsyncs the directory. On failure the temp file is removed and `path` is untouched.
+// A temp file of a killed writer whose pid cannot be checked is removed after this long.
+inline constexpr long kStaleTempSeconds = 3600;
+
+// Writes `bytes` to a temp file "<path>.tmp.<pid>.XXXXXX" in the same directory, fsyncs it,
+// renames it over `path` and fsyncs the directory. On failure the temp file is removed and
+// `path` is untouched. `path` must be a regular file or absent: a symbolic link, a FIFO, a
+// device or a directory is refused (io_error), not replaced. A replaced file keeps its mode
+// (and its owner when run as root); a new one is 0644. Before writing, temp files of
+// earlier writes of `path` are removed when their writer pid is no longer running or they
+// are older than kStaleTempSeconds (only regular files of this user matching the pattern).
 Status write_file_atomic(const std::string& path, std::span<const std::byte> bytes,
                          WriteFault fault = WriteFault::none);
 
