@@ -1,7 +1,12 @@
 // Scene loading: keys, ranges, overrides, and the particles a scene builds.
-#include <gtest/gtest.h>
-
 #include "breakwave/bake/scene.hpp"
+
+#include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <fstream>
 
 using namespace breakwave::bake;
 using breakwave::bake::mps::ParticleType;
@@ -30,7 +35,8 @@ breakwave::Result<Scene> with_solver_line(const std::string& line) {
 void expect_rejected(const std::string& key, const std::string& value) {
   auto bad = with_solver_line(key + " = " + value);
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("solver." + key), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("solver." + key), std::string::npos)
+      << bad.status().message();
 }
 
 }  // namespace
@@ -81,7 +87,8 @@ TEST(MpsScene, UnknownKeyNamesKeyAndLine) {
   std::string text = std::string(kTank) + "[solver]\ntolerence = 1e-6\n";
   auto s = parse_scene(text, "bad.toml");
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.status().message().find("solver.tolerence"), std::string::npos) << s.status().message();
+  EXPECT_NE(s.status().message().find("solver.tolerence"), std::string::npos)
+      << s.status().message();
   EXPECT_NE(s.status().message().find("bad.toml:13"), std::string::npos) << s.status().message();
 }
 
@@ -110,8 +117,9 @@ TEST(MpsScene, WrongTypeAndBadEnum) {
 }
 
 TEST(MpsScene, OverridesApplyBeforeValidation) {
-  auto s = parse_scene(kTank, "tank.toml", {"solver.tolerance=1e-9", "solver.source=standard", "wavemaker.stroke=0.02",
-                                            "wavemaker.x=0.05"});
+  auto s = parse_scene(kTank, "tank.toml",
+                       {"solver.tolerance=1e-9", "solver.source=standard", "wavemaker.stroke=0.02",
+                        "wavemaker.x=0.05"});
   ASSERT_TRUE(s.ok()) << s.status().message();
   EXPECT_DOUBLE_EQ(s->solver.tolerance, 1e-9);
   EXPECT_EQ(s->solver.source, mps::SourceTerm::standard);
@@ -119,7 +127,8 @@ TEST(MpsScene, OverridesApplyBeforeValidation) {
   EXPECT_DOUBLE_EQ(s->wavemaker->motion.stroke, 0.02);
   auto bad = parse_scene(kTank, "tank.toml", {"physics.l0=5"});
   ASSERT_FALSE(bad.ok());
-  EXPECT_NE(bad.status().message().find("command line"), std::string::npos) << bad.status().message();
+  EXPECT_NE(bad.status().message().find("command line"), std::string::npos)
+      << bad.status().message();
   EXPECT_FALSE(parse_scene(kTank, "tank.toml", {"nokey"}).ok());
   EXPECT_FALSE(parse_scene(kTank, "tank.toml", {"physics.l0.x=1"}).ok());
 }
@@ -150,7 +159,9 @@ TEST(MpsScene, BuildsLatticeWithWallLayers) {
 }
 
 TEST(MpsScene, SlopeAndObstacleRemoveFluid) {
-  std::string text = std::string(kTank) + "[[slope]]\npoints = [[0.0, 0.05], [0.1, 0.0]]\n[[obstacle]]\nx = [0.15, 0.2]\ny = [0.0, 0.02]\n";
+  std::string text = std::string(kTank) +
+                     "[[slope]]\npoints = [[0.0, 0.05], [0.1, 0.0]]\n[[obstacle]]\nx = [0.15, "
+                     "0.2]\ny = [0.0, 0.02]\n";
   auto s = parse_scene(text, "slope.toml");
   ASSERT_TRUE(s.ok()) << s.status().message();
   auto built = build_particles(s.value());
@@ -164,7 +175,8 @@ TEST(MpsScene, SlopeAndObstacleRemoveFluid) {
 }
 
 TEST(MpsScene, WavemakerPaddleMoves) {
-  auto s = parse_scene(std::string(kTank) + "[wavemaker]\nx = 0.03\nstroke = 0.02\nperiod = 0.5\n", "wm.toml");
+  auto s = parse_scene(std::string(kTank) + "[wavemaker]\nx = 0.03\nstroke = 0.02\nperiod = 0.5\n",
+                       "wm.toml");
   ASSERT_TRUE(s.ok()) << s.status().message();
   auto built = build_particles(s.value());
   ASSERT_TRUE(built.ok());
@@ -182,4 +194,79 @@ TEST(MpsScene, WavemakerPaddleMoves) {
     }
   auto bad = parse_scene(std::string(kTank) + "[wavemaker]\nx = 0.005\nstroke = 0.02\n", "wm.toml");
   EXPECT_FALSE(bad.ok());
+}
+
+// An output interval under the step put every step's snapshot count into an endless loop
+// (1e-300 passed before): refused, naming the key, its line and the step it is under.
+TEST(MpsScene, OutputIntervalBelowTheTimeStepIsRefused) {
+  auto bad = parse_scene(kTank, "t.toml", {"time.output_interval=1e-300"});
+  ASSERT_FALSE(bad.ok());
+  EXPECT_NE(bad.status().message().find(
+                "time.output_interval = 1e-300 is below the time step (time.dt_max = 0.001)"),
+            std::string::npos)
+      << bad.status().message();
+  const std::string fixed = std::string(kTank).replace(
+      std::string(kTank).find("end = 0.1"), 9, "end = 0.1\ndt = 0.002\noutput_interval = 0.001");
+  auto under_dt = parse_scene(fixed, "t.toml");
+  ASSERT_FALSE(under_dt.ok());
+  EXPECT_NE(under_dt.status().message().find(
+                "t.toml:7: time.output_interval = 0.001 is below the time step (time.dt = 0.002)"),
+            std::string::npos)
+      << under_dt.status().message();
+  EXPECT_TRUE(parse_scene(kTank, "t.toml", {"time.output_interval=0.001"}).ok());
+}
+
+// A slope point at NaN was dropped without a word, at inf it failed at the end of a bake.
+TEST(MpsScene, SlopePointsMustBeFinite) {
+  for (const char* value : {"nan", "inf", "-inf"}) {
+    const std::string text = std::string(kTank) + "[[slope]]\npoints = [[0.0, 0.05], [0.05, " +
+                             value + "], [0.1, 0.0]]\n";
+    auto s = parse_scene(text, "slope.toml");
+    ASSERT_FALSE(s.ok()) << value;
+    EXPECT_NE(
+        s.status().message().find("slope.toml:13: slope[0].points entries must be finite [x, y]"),
+        std::string::npos)
+        << s.status().message();
+  }
+}
+
+// [scene] name names the outputs: a file stem or an error naming the key and line.
+TEST(MpsScene, SceneNameMustBeAFileStem) {
+  for (const char* name :
+       {"../x", "/tmp/x", "", ".", "..", ".hidden", "a b", "tab\\t", "esc\\u001b[2J"}) {
+    auto s = parse_scene(std::string("[scene]\nname = \"") + name + "\"\n" + kTank, "n.toml");
+    ASSERT_FALSE(s.ok()) << name;
+    EXPECT_NE(s.status().message().find("n.toml:2: scene.name = "), std::string::npos)
+        << s.status().message();
+    EXPECT_NE(s.status().message().find("must be a file stem"), std::string::npos)
+        << s.status().message();
+    EXPECT_EQ(s.status().message().find('\x1b'), std::string::npos)
+        << "the message carries the escape";
+  }
+  for (const char* name : {"beach", "dam-break_2.v1", "A"}) {
+    auto s = parse_scene(std::string("[scene]\nname = \"") + name + "\"\n" + kTank, "n.toml");
+    EXPECT_TRUE(s.ok()) << s.status().message();
+  }
+}
+
+// A scene file is a regular file of at most 1 MiB: a FIFO is refused without blocking.
+TEST(MpsScene, SceneFileMustBeARegularFileOfBoundedSize) {
+  const std::string dir = ::testing::TempDir();
+  const std::string fifo = dir + "/scene_fifo_" + std::to_string(::getpid());
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto s = load_scene(fifo);
+  ::unlink(fifo.c_str());
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.status().message(), fifo + ": not a regular file (a FIFO); a scene is a TOML file");
+  const std::string big = dir + "/scene_big_" + std::to_string(::getpid()) + ".toml";
+  {
+    std::ofstream out(big);
+    out << kTank << "#" << std::string(kMaxSceneBytes, 'x') << "\n";
+  }
+  auto b = load_scene(big);
+  ::unlink(big.c_str());
+  ASSERT_FALSE(b.ok());
+  EXPECT_NE(b.status().message().find("larger than a scene file may be (1048576)"),
+            std::string::npos)
+      << b.status().message();
 }

@@ -1,19 +1,45 @@
 // TOML scene reader. Each table lists the keys it knows; anything else is an error with
 // the key's line. Values are range-checked where they are read.
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <toml++/toml.h>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <functional>
 #include <set>
 #include <sstream>
 
+#include "breakwave/bake/output/printable.hpp"
 #include "breakwave/bake/scene.hpp"
 
 namespace breakwave::bake {
 namespace {
 
 constexpr std::string_view kOverrideSource = "--set";
+constexpr std::size_t kMaxNameLength = 64;
+
+std::string file_kind(mode_t mode) {
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISDIR(mode)) return "a directory";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  return "not a plain file";
+}
+
+// [scene] name becomes NAME_000000.csv, NAME.pvd in `simulate --out`: no '/', no '..', no
+// control or shell-special characters, nothing hidden.
+bool is_file_stem(const std::string& name) {
+  if (name.empty() || name.size() > kMaxNameLength || name.front() == '.') return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' ||
+           c == '_' || c == '-';
+  });
+}
 
 struct SceneError {
   std::string message;
@@ -31,14 +57,16 @@ class TableReader {
       return file_ + " (set on the command line)";
     return file_ + ":" + std::to_string(node->source().begin.line);
   }
-  [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& what) const {
+  [[noreturn]] void fail(const std::string& key, const toml::node* node,
+                         const std::string& what) const {
     throw SceneError{where(node) + ": " + prefix_ + key + " " + what};
   }
   const toml::node* get(const std::string& key) {
     seen_.insert(key);
     return table_ ? table_->get(key) : nullptr;
   }
-  double number(const std::string& key, double fallback, double lo, double hi, bool lo_open = false) {
+  double number(const std::string& key, double fallback, double lo, double hi,
+                bool lo_open = false) {
     const toml::node* node = get(key);
     if (node == nullptr) return fallback;
     if (!node->is_number()) fail(key, node, "must be a number");
@@ -56,10 +84,13 @@ class TableReader {
     if (!node->is_integer()) fail(key, node, "must be an integer");
     const auto v = node->value<std::int64_t>().value_or(0);
     if (v < lo || v > hi)
-      fail(key, node, "= " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      fail(key, node,
+           "= " + std::to_string(v) + " is out of range [" + std::to_string(lo) + ", " +
+               std::to_string(hi) + "]");
     return static_cast<int>(v);
   }
-  std::string text(const std::string& key, const std::string& fallback, const std::vector<std::string>& allowed = {}) {
+  std::string text(const std::string& key, const std::string& fallback,
+                   const std::vector<std::string>& allowed = {}) {
     const toml::node* node = get(key);
     if (node == nullptr) return fallback;
     if (!node->is_string()) fail(key, node, "must be a string");
@@ -78,8 +109,10 @@ class TableReader {
     const toml::array* a = node->as_array();
     if (a == nullptr || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
       fail(key, node, "must be [min, max]");
-    const double lo = (*a)[0].value<double>().value_or(0.0), hi = (*a)[1].value<double>().value_or(0.0);
-    if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi)) fail(key, node, "must be [min, max] with min < max");
+    const double lo = (*a)[0].value<double>().value_or(0.0),
+                 hi = (*a)[1].value<double>().value_or(0.0);
+    if (!(lo < hi) || !std::isfinite(lo) || !std::isfinite(hi))
+      fail(key, node, "must be [min, max] with min < max");
     return {lo, hi};
   }
   void check_unknown() const {
@@ -107,13 +140,15 @@ const toml::table* subtable(TableReader& top, const std::string& key) {
 // Applies "a.b.c=value": parses value as TOML, else takes it as a string.
 void apply_override(toml::table& root, const std::string& assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) throw SceneError{"--set " + assignment + ": expected key=value"};
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError{"--set " + assignment + ": expected key=value"};
   const std::string key = assignment.substr(0, eq), value = assignment.substr(eq + 1);
   toml::table* table = &root;
   std::size_t start = 0;
   while (true) {
     const auto dot = key.find('.', start);
-    const std::string part = key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
+    const std::string part =
+        key.substr(start, dot == std::string::npos ? std::string::npos : dot - start);
     if (part.empty()) throw SceneError{"--set " + assignment + ": empty key part"};
     if (dot == std::string::npos) {
       bool inserted = false;
@@ -134,7 +169,8 @@ void apply_override(toml::table& root, const std::string& assignment) {
       table->insert(part, toml::table{});
       next = table->get(part);
     }
-    if (!next->is_table()) throw SceneError{"--set " + assignment + ": " + part + " is not a table"};
+    if (!next->is_table())
+      throw SceneError{"--set " + assignment + ": " + part + " is not a table"};
     table = next->as_table();
     start = dot + 1;
   }
@@ -154,7 +190,8 @@ Slope read_slope(const toml::table* t, const std::string& prefix, const std::str
   const toml::node* node = r.get("points");
   if (node == nullptr) r.fail("points", t, "is required");
   const toml::array* a = node->as_array();
-  if (a == nullptr || a->size() < 2) r.fail("points", node, "must be an array of at least two [x, y] points");
+  if (a == nullptr || a->size() < 2)
+    r.fail("points", node, "must be an array of at least two [x, y] points");
   Slope s;
   for (const toml::node& pt : *a) {
     const toml::array* xy = pt.as_array();
@@ -162,7 +199,10 @@ Slope read_slope(const toml::table* t, const std::string& prefix, const std::str
       r.fail("points", &pt, "entries must be [x, y]");
     s.x.push_back((*xy)[0].value<double>().value_or(0.0));
     s.y.push_back((*xy)[1].value<double>().value_or(0.0));
-    if (s.x.size() > 1 && !(s.x.back() > s.x[s.x.size() - 2])) r.fail("points", &pt, "x must increase along the polyline");
+    if (!std::isfinite(s.x.back()) || !std::isfinite(s.y.back()))
+      r.fail("points", &pt, "entries must be finite [x, y]");
+    if (s.x.size() > 1 && !(s.x.back() > s.x[s.x.size() - 2]))
+      r.fail("points", &pt, "x must increase along the polyline");
   }
   r.check_unknown();
   return s;
@@ -188,6 +228,11 @@ Scene read_scene(const toml::table& root, const std::string& file) {
 
   TableReader scene(subtable(top, "scene"), "scene.", file);
   s.name = scene.text("name", "scene");
+  if (!is_file_stem(s.name))
+    scene.fail("name", scene.get("name"),
+               "= \"" + printable(s.name) + "\" must be a file stem (it names the outputs): 1-" +
+                   std::to_string(kMaxNameLength) +
+                   " characters from A-Z a-z 0-9 . _ -, not starting with '.'");
   scene.text("description", "");
   scene.check_unknown();
 
@@ -209,21 +254,40 @@ Scene read_scene(const toml::table& root, const std::string& file) {
   m.courant = time.number("courant", m.courant, 0.0, 2.0, true);
   time.check_unknown();
   if (s.spin_up >= s.end_time) time.fail("spin_up", root.get("time"), "must be below time.end");
+  // Snapshots closer than a step would all fall on every step (a tiny interval made
+  // `simulate` count snapshots forever): the interval must be at least the step, dt, or
+  // its upper bound dt_max when dt = 0 lets the Courant number choose.
+  const double step = m.dt > 0.0 ? m.dt : m.dt_max;
+  if (s.output_interval < step) {
+    std::ostringstream why;
+    why << "= " << s.output_interval << " is below the time step ("
+        << (m.dt > 0.0 ? "time.dt" : "time.dt_max") << " = " << step << ")";
+    const toml::node* given = time.get("output_interval");
+    time.fail("output_interval", given != nullptr ? given : time.get(m.dt > 0.0 ? "dt" : "dt_max"),
+              why.str());
+  }
 
   TableReader sol(subtable(top, "solver"), "solver.", file);
-  m.source = sol.text("source", "mixed", {"mixed", "standard"}) == "mixed" ? mps::SourceTerm::mixed : mps::SourceTerm::standard;
-  m.relaxation = sol.number("relaxation", m.source == mps::SourceTerm::mixed ? 0.05 : 0.2, 0.0, 1.0);
-  m.gradient = sol.text("gradient", "corrected", {"corrected", "pmin"}) == "pmin" ? mps::GradientModel::pmin
-                                                                                 : mps::GradientModel::corrected;
-  m.divergence = sol.text("divergence", "plain", {"plain", "corrected"}) == "corrected" ? mps::DivergenceModel::corrected
-                                                                                      : mps::DivergenceModel::plain;
+  m.source = sol.text("source", "mixed", {"mixed", "standard"}) == "mixed"
+                 ? mps::SourceTerm::mixed
+                 : mps::SourceTerm::standard;
+  m.relaxation =
+      sol.number("relaxation", m.source == mps::SourceTerm::mixed ? 0.05 : 0.2, 0.0, 1.0);
+  m.gradient = sol.text("gradient", "corrected", {"corrected", "pmin"}) == "pmin"
+                   ? mps::GradientModel::pmin
+                   : mps::GradientModel::corrected;
+  m.divergence = sol.text("divergence", "plain", {"plain", "corrected"}) == "corrected"
+                     ? mps::DivergenceModel::corrected
+                     : mps::DivergenceModel::plain;
   m.tolerance = sol.number("tolerance", m.tolerance, 1e-15, 0.1);
   m.max_iterations = sol.integer("max_iterations", m.max_iterations, 1, 1000000);
-  const std::string preconditioner = sol.text("preconditioner", "modified_incomplete_cholesky",
-                                              {"incomplete_cholesky", "modified_incomplete_cholesky", "jacobi"});
-  m.preconditioner = preconditioner == "jacobi"                         ? mps::Preconditioner::jacobi
-                     : preconditioner == "modified_incomplete_cholesky" ? mps::Preconditioner::modified_incomplete_cholesky
-                                                                        : mps::Preconditioner::incomplete_cholesky;
+  const std::string preconditioner =
+      sol.text("preconditioner", "modified_incomplete_cholesky",
+               {"incomplete_cholesky", "modified_incomplete_cholesky", "jacobi"});
+  m.preconditioner = preconditioner == "jacobi" ? mps::Preconditioner::jacobi
+                     : preconditioner == "modified_incomplete_cholesky"
+                         ? mps::Preconditioner::modified_incomplete_cholesky
+                         : mps::Preconditioner::incomplete_cholesky;
   m.re_density = sol.number("re_density", m.re_density, 1.5, 4.0);
   m.re_laplacian = sol.number("re_laplacian", m.re_laplacian, 1.5, 4.0);
   m.surface_beta = sol.number("surface_beta", m.surface_beta, 0.5, 0.999);
@@ -243,12 +307,20 @@ Scene read_scene(const toml::table& root, const std::string& file) {
   s.tank.wall_layers = tank.integer("wall_layers", s.tank.wall_layers, 1, 4);
   s.tank.dummy_layers = tank.integer("dummy_layers", s.tank.dummy_layers, 0, 4);
   tank.check_unknown();
-  if (s.tank.width < 2 * m.l0) tank.fail("width", tank_table->get("width"), "must be at least 2 l0");
-  if (s.tank.height < 2 * m.l0) tank.fail("height", tank_table->get("height"), "must be at least 2 l0");
+  if (s.tank.width < 2 * m.l0)
+    tank.fail("width", tank_table->get("width"), "must be at least 2 l0");
+  if (s.tank.height < 2 * m.l0)
+    tank.fail("height", tank_table->get("height"), "must be at least 2 l0");
 
-  for_each_table(top, "fluid", [&](const toml::table* t, const std::string& p) { s.fluid.push_back(read_box(t, p, file)); });
-  for_each_table(top, "obstacle", [&](const toml::table* t, const std::string& p) { s.obstacles.push_back(read_box(t, p, file)); });
-  for_each_table(top, "slope", [&](const toml::table* t, const std::string& p) { s.slopes.push_back(read_slope(t, p, file)); });
+  for_each_table(top, "fluid", [&](const toml::table* t, const std::string& p) {
+    s.fluid.push_back(read_box(t, p, file));
+  });
+  for_each_table(top, "obstacle", [&](const toml::table* t, const std::string& p) {
+    s.obstacles.push_back(read_box(t, p, file));
+  });
+  for_each_table(top, "slope", [&](const toml::table* t, const std::string& p) {
+    s.slopes.push_back(read_slope(t, p, file));
+  });
   if (s.fluid.empty()) top.fail("fluid", &root, "is required: at least one [[fluid]] box");
 
   if (const toml::table* wm = subtable(top, "wavemaker")) {
@@ -281,25 +353,63 @@ bool Slope::below(double px, double py) const {
   return false;
 }
 
-Result<Scene> parse_scene(std::string_view text, const std::string& source_name, const std::vector<std::string>& overrides) {
+Result<Scene> parse_scene(std::string_view text, const std::string& source_name,
+                          const std::vector<std::string>& overrides) {
   try {
     toml::table root = toml::parse(text, source_name);
     for (const std::string& o : overrides) apply_override(root, o);
     return read_scene(root, source_name);
   } catch (const toml::parse_error& e) {
-    return Status(StatusCode::invalid_argument, source_name + ":" + std::to_string(e.source().begin.line) + ": " +
+    return Status(StatusCode::invalid_argument, source_name + ":" +
+                                                    std::to_string(e.source().begin.line) + ": " +
                                                     std::string(e.description()));
   } catch (const SceneError& e) {
     return Status(StatusCode::invalid_argument, e.message);
   }
 }
 
+Result<std::string> read_scene_text(const std::string& path) {
+  // O_NONBLOCK: opening a FIFO would otherwise wait for a writer before any check ran.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+  if (fd < 0)
+    return Status(StatusCode::io_error,
+                  path + ": cannot open the scene file: " + std::strerror(errno));
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0)
+    return Status(StatusCode::io_error,
+                  path + ": cannot stat the scene file: " + std::strerror(errno));
+  if (!S_ISREG(st.st_mode))
+    return Status(StatusCode::io_error, path + ": not a regular file (" + file_kind(st.st_mode) +
+                                            "); a scene is a TOML file");
+  const auto too_large = [&](std::uint64_t bytes) {
+    return Status(StatusCode::invalid_argument, path + ": " + std::to_string(bytes) +
+                                                    " bytes, larger than a scene file may be (" +
+                                                    std::to_string(kMaxSceneBytes) + ")");
+  };
+  if (std::uint64_t(st.st_size) > kMaxSceneBytes) return too_large(std::uint64_t(st.st_size));
+  // Read to one byte past the limit, so a file that grows meanwhile is still caught.
+  std::string text(kMaxSceneBytes + 1, '\0');
+  std::size_t done = 0;
+  while (done < text.size()) {
+    const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return Status(StatusCode::io_error, path + ": read failed: " + std::strerror(errno));
+    if (n == 0) break;
+    done += std::size_t(n);
+  }
+  if (done > kMaxSceneBytes) return too_large(done);
+  text.resize(done);
+  return text;
+}
+
 Result<Scene> load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return Status(StatusCode::io_error, path + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scene(text.str(), path, overrides);
+  Result<std::string> text = read_scene_text(path);
+  if (!text.ok()) return text.status();
+  return parse_scene(text.value(), path, overrides);
 }
 
 }  // namespace breakwave::bake

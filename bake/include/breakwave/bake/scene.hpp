@@ -5,6 +5,7 @@
 // or an out-of-range value is an error naming the key and its line.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,7 +22,9 @@ namespace breakwave::bake {
 
 struct Box {
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
-  bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
+  bool contains(double x, double y) const {
+    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
+  }
 };
 
 // Solid below a polyline (x strictly increasing), over the polyline's x range: a beach
@@ -47,16 +50,23 @@ struct Scene {
   std::string name;
   std::string source;  // file the scene came from
   mps::SolverSettings solver;
-  double end_time = 1.0;         // [s]
-  double output_interval = 0.05; // [s] between snapshots
-  double spin_up = 0.0;          // [s] simulated before the first snapshot
+  double end_time = 1.0;          // [s]
+  double output_interval = 0.05;  // [s] between snapshots
+  double spin_up = 0.0;           // [s] simulated before the first snapshot
   Tank tank;
-  std::vector<Box> fluid;        // water boxes (minus solids)
-  std::vector<Box> obstacles;    // solid boxes inside the tank
+  std::vector<Box> fluid;      // water boxes (minus solids)
+  std::vector<Box> obstacles;  // solid boxes inside the tank
   std::vector<Slope> slopes;
   std::optional<Wavemaker> wavemaker;
 };
 
+// A scene file is at most this large (1 MiB; the shipped ones are 1-4 KiB).
+inline constexpr std::uint64_t kMaxSceneBytes = std::uint64_t(1) << 20;
+
+// The text of a scene file: io_error naming the path for a file that is not a regular file
+// (a FIFO, a device, a directory: refused before any read could block), invalid_argument
+// for one over kMaxSceneBytes.
+Result<std::string> read_scene_text(const std::string& path);
 // Reads a scene file; `overrides` are "dotted.key=value" with a TOML value (a bare word
 // is taken as a string).
 Result<Scene> load_scene(const std::string& path, const std::vector<std::string>& overrides = {});

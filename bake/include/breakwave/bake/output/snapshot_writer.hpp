@@ -1,7 +1,7 @@
 // Particle snapshots of a simulation: VTK XML UnstructuredGrid (.vtu) files with a .pvd
 // time series for ParaView, and CSV files with the same fields. A series is written into
 // a hidden staging folder and moved into place only by finish(), so a failed run leaves
-// no output.
+// no output: not the staging folder, not the output folders the series created.
 #pragma once
 
 #include <filesystem>
@@ -22,7 +22,8 @@ class SeriesWriter {
  public:
   // Files will be DIR/NAME_000000.vtu, DIR/NAME_000000.csv, ... and DIR/NAME.pvd.
   SeriesWriter(std::filesystem::path dir, std::string name, bool csv = true, bool vtu = true);
-  ~SeriesWriter();  // removes the staging folder if finish() did not run
+  ~SeriesWriter();  // if finish() did not succeed: removes the staging folder and the folders it
+                    // made
   SeriesWriter(const SeriesWriter&) = delete;
   SeriesWriter& operator=(const SeriesWriter&) = delete;
 
@@ -32,6 +33,7 @@ class SeriesWriter {
 
  private:
   std::filesystem::path dir_, staging_;
+  std::filesystem::path created_;  // the outermost folder add() had to create, if any
   std::string name_;
   bool csv_, vtu_, finished_ = false;
   std::vector<double> times_;
