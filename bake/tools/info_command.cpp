@@ -7,6 +7,7 @@
 #include <string>
 
 #include "breakwave/asset.hpp"
+#include "breakwave/bake/output/printable.hpp"
 #include "commands.hpp"
 
 namespace breakwave::bake_cli {
@@ -14,7 +15,7 @@ namespace breakwave::bake_cli {
 namespace {
 
 int fail(const std::string& why) {
-  std::fprintf(stderr, "breakwave-bake info: %s\n", why.c_str());
+  std::fprintf(stderr, "breakwave-bake info: %s\n", bake::printable(why).c_str());
   return 1;
 }
 
@@ -36,8 +37,8 @@ void print_asset(const Asset& a, const AssetFileLayout& l) {
   const double n = double(a.frame_count());
   std::printf("format          %u.%u, %llu bytes\n", l.version_major, l.version_minor,
               static_cast<unsigned long long>(l.file_size));
-  std::printf("scene           %s\n", m.scene_name.c_str());
-  std::printf("units           %s\n", m.units.c_str());
+  std::printf("scene           %s\n", bake::printable(m.scene_name).c_str());
+  std::printf("units           %s\n", bake::printable(m.units).c_str());
   std::printf("l0              %.6g m\n", m.particle_spacing);
   std::printf("frame interval  %.6g s (%.3f frames/s)\n", m.frame_interval, 1.0 / m.frame_interval);
   std::printf("frames          %zu (%.3f s)\n", a.frame_count(), n * m.frame_interval);
@@ -57,7 +58,7 @@ void print_asset(const Asset& a, const AssetFileLayout& l) {
               m.particle_spacing > 0 ? m.particle_spacing / (l.quantization_step / 2) : 0.0);
   std::printf("sections\n");
   for (const AssetSectionInfo& s : l.sections)
-    std::printf("  %-4s %10llu bytes at %llu%s%s\n", s.kind.c_str(),
+    std::printf("  %-4s %10llu bytes at %llu%s%s\n", bake::printable(s.kind).c_str(),
                 static_cast<unsigned long long>(s.size), static_cast<unsigned long long>(s.offset),
                 s.required ? ", required" : "", s.known ? "" : ", unknown (skipped)");
   std::printf("frame data      %u chunks of %u frames; %llu bytes delta-coded, %llu stored\n",
@@ -67,14 +68,14 @@ void print_asset(const Asset& a, const AssetFileLayout& l) {
   std::printf("compression     %.2fx vs float32 records (%llu bytes)\n",
               l.frame_data_stored_bytes ? double(plain) / double(l.frame_data_stored_bytes) : 0.0,
               static_cast<unsigned long long>(plain));
-  std::printf("tool version    %s\n", m.tool_version.c_str());
+  std::printf("tool version    %s\n", bake::printable(m.tool_version).c_str());
   std::printf("bake settings\n");
   std::string settings = m.bake_settings;
   if (!settings.empty() && settings.back() != '\n') settings += '\n';
   size_t start = 0;
   while (start < settings.size()) {
     const size_t end = settings.find('\n', start);
-    std::printf("  | %s\n", settings.substr(start, end - start).c_str());
+    std::printf("  | %s\n", bake::printable(settings.substr(start, end - start)).c_str());
     start = end + 1;
   }
 }
