@@ -6,9 +6,11 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@
 #endif
 
 #include "breakwave/bake/bake_job.hpp"
+#include "breakwave/bake/output/printable.hpp"
 #include "commands.hpp"
 
 namespace breakwave::bake_cli {
@@ -32,6 +35,7 @@ struct BakeOptions {
   std::vector<std::string> overrides;
   double min_periods = 2, max_periods = 4;
   int threads = 0;
+  std::uint64_t max_memory = bake::kDefaultMaxMemory;
   bool quiet = false;
 };
 
@@ -49,20 +53,23 @@ class ProgressPrinter {
     const double fraction = p.end_time > 0 ? std::min(1.0, p.time / p.end_time) : 0.0;
     const double eta = fraction > 0.01 ? p.elapsed * (1.0 - fraction) / fraction : -1.0;
     char eta_text[32];
-    if (eta >= 0) std::snprintf(eta_text, sizeof eta_text, "%.0f s", eta);
-    else std::snprintf(eta_text, sizeof eta_text, "?");
+    if (eta >= 0)
+      std::snprintf(eta_text, sizeof eta_text, "%.0f s", eta);
+    else
+      std::snprintf(eta_text, sizeof eta_text, "?");
     if (tty_) {
       constexpr int kWidth = 30;
       const int filled = static_cast<int>(fraction * kWidth);
       std::string bar(static_cast<size_t>(filled), '#');
       bar.append(static_cast<size_t>(kWidth - filled), '-');
-      std::fprintf(stderr, "\r%-8s [%s] step %7lld  t %7.3f / %.3f s  frames %5zu  ETA %-8s", bake::phase_name(p.phase),
-                   bar.c_str(), static_cast<long long>(p.step), p.time, p.end_time, p.frames, eta_text);
+      std::fprintf(stderr, "\r%-8s [%s] step %7lld  t %7.3f / %.3f s  frames %5zu  ETA %-8s",
+                   bake::phase_name(p.phase), bar.c_str(), static_cast<long long>(p.step), p.time,
+                   p.end_time, p.frames, eta_text);
       drew_ = true;
     } else {
       std::fprintf(stderr, "%s: step %lld, t = %.3f / %.3f s, %zu frames, %.0f s elapsed, ETA %s\n",
-                   bake::phase_name(p.phase), static_cast<long long>(p.step), p.time, p.end_time, p.frames, p.elapsed,
-                   eta_text);
+                   bake::phase_name(p.phase), static_cast<long long>(p.step), p.time, p.end_time,
+                   p.frames, p.elapsed, eta_text);
     }
   }
   void end_line() {
@@ -77,8 +84,8 @@ class ProgressPrinter {
   double last_line_ = -1e9;
 };
 
-void print_summary(const bake::BakeReport& r, const AssetData& asset, size_t asset_bytes, const std::string& out,
-                   double write_seconds) {
+void print_summary(const bake::BakeReport& r, const AssetData& asset, size_t asset_bytes,
+                   const std::string& out, double write_seconds) {
   const auto& m = asset.meta;
   const double frames = double(asset.frames.size());
   const double h = m.wave_height > 0 ? m.wave_height : 1.0;
@@ -88,34 +95,44 @@ void print_summary(const bake::BakeReport& r, const AssetData& asset, size_t ass
   // position, velocity, n/n0: 25 bytes). Mesh cache: 256 lines x outline vertices x 16 bytes.
   const double raw = double(r.particles) * 25.0 * frames;
   const double mesh_cache = 256.0 * r.mean_outline_vertices * 16.0 * frames;
-  std::printf("%s: %zu particles (%zu fluid), %lld steps to t = %.3f s", m.scene_name.c_str(), r.particles,
-              r.fluid_particles, static_cast<long long>(r.steps), r.simulated_time);
+  std::printf("%s: %zu particles (%zu fluid), %lld steps to t = %.3f s", m.scene_name.c_str(),
+              r.particles, r.fluid_particles, static_cast<long long>(r.steps), r.simulated_time);
   if (r.escaped > 0) std::printf("; %zu fluid particles left the tank and were removed", r.escaped);
   std::printf("\n");
-  std::printf("wall time %.2f s: simulation %.2f s (%.3f ms/step), recording %.2f s, loop %.2f s, build %.2f s, "
-              "write %.2f s; whole bake / simulation = %.3f\n",
-              total, r.timings.simulate, per_step, r.timings.record, r.timings.loop, r.timings.build, write_seconds,
-              r.timings.simulate > 0 ? total / r.timings.simulate : 0.0);
-  std::printf("loop segment: frames %u .. %u of %zu recorded (%.0f frames, %.3f s = %.2f periods), phase error %.3f rad\n",
-              m.loop_start, m.loop_end, r.frames_recorded, frames, frames * m.frame_interval,
-              m.wavemaker_period > 0 ? frames * m.frame_interval / m.wavemaker_period : 0.0, r.loop.phase_error);
-  std::printf("seam error: max %.4f m (%.1f%% of H = %.3f m), RMS %.4f m (%.1f%%); frame-to-frame motion: "
-              "RMS %.4f m, max %.4f m\n",
-              m.seam_error_max, 100 * m.seam_error_max / h, m.wave_height, m.seam_error_rms, 100 * m.seam_error_rms / h,
-              r.loop.frame_motion_rms, r.loop.frame_motion_max);
+  std::printf(
+      "wall time %.2f s: simulation %.2f s (%.3f ms/step), recording %.2f s, loop %.2f s, build "
+      "%.2f s, "
+      "write %.2f s; whole bake / simulation = %.3f\n",
+      total, r.timings.simulate, per_step, r.timings.record, r.timings.loop, r.timings.build,
+      write_seconds, r.timings.simulate > 0 ? total / r.timings.simulate : 0.0);
+  std::printf(
+      "loop segment: frames %u .. %u of %zu recorded (%.0f frames, %.3f s = %.2f periods), phase "
+      "error %.3f rad\n",
+      m.loop_start, m.loop_end, r.frames_recorded, frames, frames * m.frame_interval,
+      m.wavemaker_period > 0 ? frames * m.frame_interval / m.wavemaker_period : 0.0,
+      r.loop.phase_error);
+  std::printf(
+      "seam error: max %.4f m (%.1f%% of H = %.3f m), RMS %.4f m (%.1f%%); frame-to-frame motion: "
+      "RMS %.4f m, max %.4f m\n",
+      m.seam_error_max, 100 * m.seam_error_max / h, m.wave_height, m.seam_error_rms,
+      100 * m.seam_error_rms / h, r.loop.frame_motion_rms, r.loop.frame_motion_max);
   if (r.overturn.overturns())
-    std::printf("overturning in %zu of %zu recorded frames; tallest air pocket %.3f m under a lip at x = %.3f m, "
-                "y = %.3f m (recorded frame %zu)\n",
-                r.frames_overturning, r.frames_recorded, r.overturn.gap, r.overturn.x, r.overturn.lip,
-                r.overturn_frame);
+    std::printf(
+        "overturning in %zu of %zu recorded frames; tallest air pocket %.3f m under a lip at x = "
+        "%.3f m, "
+        "y = %.3f m (recorded frame %zu)\n",
+        r.frames_overturning, r.frames_recorded, r.overturn.gap, r.overturn.x, r.overturn.lip,
+        r.overturn_frame);
   else
     std::printf("overturning in none of %zu recorded frames\n", r.frames_recorded);
-  std::printf("frames stored %.0f, %.1f outline vertices and %.1f splash candidates per frame\n", frames,
-              r.mean_outline_vertices, r.mean_splash);
-  std::printf("asset %s: %zu bytes (%.2f MB); raw particle data %.2f MB (ratio %.1f); per-frame 3D mesh cache "
-              "%.2f MB (ratio %.1f)\n",
-              out.c_str(), asset_bytes, asset_bytes / 1e6, raw / 1e6, raw / double(asset_bytes), mesh_cache / 1e6,
-              mesh_cache / double(asset_bytes));
+  std::printf("frames stored %.0f, %.1f outline vertices and %.1f splash candidates per frame\n",
+              frames, r.mean_outline_vertices, r.mean_splash);
+  std::printf(
+      "asset %s: %zu bytes (%.2f MB); raw particle data %.2f MB (ratio %.1f); per-frame 3D mesh "
+      "cache "
+      "%.2f MB (ratio %.1f)\n",
+      out.c_str(), asset_bytes, asset_bytes / 1e6, raw / 1e6, raw / double(asset_bytes),
+      mesh_cache / 1e6, mesh_cache / double(asset_bytes));
 }
 
 int run_bake_command(const BakeOptions& o) {
@@ -123,17 +140,21 @@ int run_bake_command(const BakeOptions& o) {
   if (o.threads > 0) omp_set_num_threads(o.threads);
 #endif
   auto fail = [](const std::string& what) {
-    std::fprintf(stderr, "breakwave-bake bake: %s\n", what.c_str());
+    std::fprintf(stderr, "breakwave-bake bake: %s\n", bake::printable(what).c_str());
     return 1;
   };
   auto preset = bake::parse_preset(o.preset);
   if (!preset.ok()) return fail(preset.status().message());
   bake::BakeSettings settings;
-  auto scene = bake::load_baked_scene(o.scene, preset.value(), o.overrides, &settings.bake_settings);
+  auto scene =
+      bake::load_baked_scene(o.scene, preset.value(), o.overrides, &settings.bake_settings);
   if (!scene.ok()) return fail(scene.status().message());
+  if (Status s = bake::check_cost(scene.value(), o.max_memory); !s.ok())
+    return fail(s.message() + "; " + o.out + " not written");
   // grid: the paper's border on grid points; bilinear/quadratic: sub-cell refinement.
   settings.outline.refine = o.outline != "grid";
-  settings.outline.splat = o.outline == "bilinear" ? bake::OutlineSplat::bilinear : bake::OutlineSplat::quadratic;
+  settings.outline.splat =
+      o.outline == "bilinear" ? bake::OutlineSplat::bilinear : bake::OutlineSplat::quadratic;
   settings.loop.min_periods = o.min_periods;
   settings.loop.max_periods = o.max_periods;
 
@@ -144,19 +165,36 @@ int run_bake_command(const BakeOptions& o) {
   struct sigaction previous = {};
   sigaction(SIGINT, &action, &previous);
   ProgressPrinter printer(o.quiet);
-  auto baked = bake::run_bake(scene.value(), settings, [&](const bake::BakeProgress& p) { printer(p); }, &g_interrupted);
+  Result<bake::BakeOutput> baked = Status(StatusCode::internal, "not run");
+  try {
+    baked = bake::run_bake(
+        scene.value(), settings, [&](const bake::BakeProgress& p) { printer(p); }, &g_interrupted);
+  } catch (const std::bad_alloc&) {
+    baked =
+        Status(StatusCode::out_of_memory,
+               o.scene + ": out of memory baking scene " + scene.value().name + " (estimated " +
+                   std::to_string(bake::estimate_cost(scene.value()).particles()) + " particles)");
+  }
   printer.end_line();
   sigaction(SIGINT, &previous, nullptr);
-  if (!baked.ok()) return fail(baked.status().message() + "; " + o.out + " not written");
+  if (!baked.ok()) {
+    const Status& st = baked.status();
+    const bool memory =
+        st.code() == StatusCode::out_of_memory && st.message().find(o.scene) == std::string::npos;
+    return fail((memory ? o.scene + ": scene " + scene.value().name + ": " : "") + st.message() +
+                "; " + o.out + " not written");
+  }
 
   const auto t0 = std::chrono::steady_clock::now();
   // Encoded once, by the atomic writer; the summary reads the size back from the file.
   if (Status s = write_asset_file(baked.value().asset, o.out); !s.ok()) return fail(s.message());
-  const double write_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double write_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::error_code size_error;
   const auto asset_bytes = std::filesystem::file_size(o.out, size_error);
   if (size_error) return fail(o.out + " written but unreadable: " + size_error.message());
-  print_summary(baked.value().report, baked.value().asset, static_cast<size_t>(asset_bytes), o.out, write_seconds);
+  print_summary(baked.value().report, baked.value().asset, static_cast<size_t>(asset_bytes), o.out,
+                write_seconds);
   return 0;
 }
 
@@ -164,19 +202,26 @@ int run_bake_command(const BakeOptions& o) {
 
 void add_bake_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<BakeOptions>();
-  CLI::App* cmd = app.add_subcommand("bake", "Simulate a scene and bake its loop segment into a .bwave wave asset");
+  CLI::App* cmd = app.add_subcommand(
+      "bake", "Simulate a scene and bake its loop segment into a .bwave wave asset");
   cmd->add_option("scene", opts->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opts->out, "Output asset (.bwave); written atomically")->required();
   cmd->add_option("--preset", opts->preset, "Resolution: draft (l0 x 2), default, fine (l0 / 2)")
       ->check(CLI::IsMember({"draft", "default", "fine"}));
-  cmd->add_option("--set", opts->overrides, "Override a scene key, e.g. --set time.end=20 (repeatable)");
-  cmd->add_option("--min-periods", opts->min_periods, "Shortest loop segment, in wave periods")->check(CLI::PositiveNumber);
-  cmd->add_option("--max-periods", opts->max_periods, "Longest loop segment, in wave periods (0: no limit)")
+  cmd->add_option("--set", opts->overrides,
+                  "Override a scene key, e.g. --set time.end=20 (repeatable)");
+  cmd->add_option("--min-periods", opts->min_periods, "Shortest loop segment, in wave periods")
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--max-periods", opts->max_periods,
+                  "Longest loop segment, in wave periods (0: no limit)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--outline", opts->outline,
-                  "Outline border: grid (the paper's, on grid points), bilinear or quadratic (sub-cell refined)")
+                  "Outline border: grid (the paper's, on grid points), bilinear or quadratic "
+                  "(sub-cell refined)")
       ->check(CLI::IsMember({"grid", "bilinear", "quadratic"}));
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (0 = default)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", opts->threads, "OpenMP threads (0 = default)")
+      ->check(CLI::NonNegativeNumber);
+  add_max_memory_option(*cmd, opts->max_memory);
   cmd->add_flag("--quiet", opts->quiet, "No progress output");
   cmd->callback([opts, &exit_code] { exit_code = run_bake_command(*opts); });
 }

@@ -1,8 +1,13 @@
 // The cell-grid neighbour list equals a brute-force search, for any thread count.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <new>
 #include <random>
 
 #ifdef _OPENMP
@@ -25,8 +30,8 @@ void lattice(int columns, int rows, std::vector<double>& x, std::vector<double>&
 }
 
 // The particles closer than radius to particle i, in index order, by testing every one.
-std::vector<int> brute_force_neighbours(const std::vector<double>& x, const std::vector<double>& y, std::size_t i,
-                                        double radius) {
+std::vector<int> brute_force_neighbours(const std::vector<double>& x, const std::vector<double>& y,
+                                        std::size_t i, double radius) {
   std::vector<int> near;
   for (std::size_t j = 0; j < x.size(); ++j)
     if (j != i && (x[j] - x[i]) * (x[j] - x[i]) + (y[j] - y[i]) * (y[j] - y[i]) < radius * radius)
@@ -51,12 +56,14 @@ TEST(MpsNeighbourGrid, MatchesBruteForce) {
     grid.build(x, y, radius, list);
     ASSERT_EQ(list.offset.size(), x.size() + 1);
     for (std::size_t i = 0; i < x.size(); ++i) {
-      std::vector<int> got(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
+      std::vector<int> got(list.index.begin() + list.offset[i],
+                           list.index.begin() + list.offset[i + 1]);
       const std::vector<int> want = brute_force_neighbours(x, y, i, radius);
       std::sort(got.begin(), got.end());
       ASSERT_EQ(got, want) << "particle " << i;
       // Each entry carries the pair's offset, the very doubles x_j - x_i, y_j - y_i.
-      for (auto k = static_cast<std::size_t>(list.offset[i]); k < static_cast<std::size_t>(list.offset[i + 1]); ++k) {
+      for (auto k = static_cast<std::size_t>(list.offset[i]);
+           k < static_cast<std::size_t>(list.offset[i + 1]); ++k) {
         const auto j = static_cast<std::size_t>(list.index[k]);
         ASSERT_EQ(list.dx[k], x[j] - x[i]) << "particle " << i << ", neighbour " << j;
         ASSERT_EQ(list.dy[k], y[j] - y[i]) << "particle " << i << ", neighbour " << j;
@@ -69,14 +76,16 @@ TEST(MpsNeighbourGrid, MatchesBruteForce) {
 // On a lattice, with the radius just over and just under a lattice distance (pairs exactly
 // on the edge of the circle, points on cell boundaries), the list is the brute-force one.
 TEST(MpsNeighbourGrid, LatticePairsAtTheRadiusMatchBruteForce) {
-  for (const double radius : {0.02 + 1e-12, 0.02 - 1e-12, std::sqrt(0.0002) + 1e-12, std::hypot(0.02, 0.01) + 1e-12}) {
+  for (const double radius :
+       {0.02 + 1e-12, 0.02 - 1e-12, std::sqrt(0.0002) + 1e-12, std::hypot(0.02, 0.01) + 1e-12}) {
     std::vector<double> x, y;
     lattice(15, 12, x, y);
     NeighbourGrid grid;
     NeighbourList list;
     grid.build(x, y, radius, list);
     for (std::size_t i = 0; i < x.size(); ++i) {
-      std::vector<int> got(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
+      std::vector<int> got(list.index.begin() + list.offset[i],
+                           list.index.begin() + list.offset[i + 1]);
       const std::vector<int> want = brute_force_neighbours(x, y, i, radius);
       std::sort(got.begin(), got.end());
       ASSERT_EQ(got, want) << "particle " << i << ", radius " << radius;
@@ -103,7 +112,8 @@ TEST(MpsNeighbourGrid, RebuildsAfterThePairCountShrinksAndGrows) {
     std::size_t pairs = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
       const std::vector<int> want = brute_force_neighbours(x, y, i, radius);
-      std::vector<int> got(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]);
+      std::vector<int> got(list.index.begin() + list.offset[i],
+                           list.index.begin() + list.offset[i + 1]);
       std::sort(got.begin(), got.end());
       ASSERT_EQ(got, want) << "span " << span << ", particle " << i;
       pairs += want.size();
@@ -131,7 +141,8 @@ TEST(MpsNeighbourGrid, CellOrderedParticlesListAscending) {
   grid.build(sx, sy, 0.031, list);
   for (std::size_t i = 0; i < sx.size(); ++i) {
     ASSERT_GT(list.offset[i + 1], list.offset[i]);
-    EXPECT_TRUE(std::is_sorted(list.index.begin() + list.offset[i], list.index.begin() + list.offset[i + 1]))
+    EXPECT_TRUE(std::is_sorted(list.index.begin() + list.offset[i],
+                               list.index.begin() + list.offset[i + 1]))
         << "particle " << i;
   }
 }
@@ -170,14 +181,17 @@ TEST(MpsNeighbourGrid, RowsOnlyForListedParticles) {
     grid.build(x, y, 0.031, listed, some);
     std::size_t unlisted_neighbours = 0;
     for (std::size_t i = 0; i < x.size(); ++i) {
-      const auto begin = some.index.begin() + some.offset[i], end = some.index.begin() + some.offset[i + 1];
+      const auto begin = some.index.begin() + some.offset[i],
+                 end = some.index.begin() + some.offset[i + 1];
       if (listed[i] == 0) {
         ASSERT_EQ(begin, end) << "particle " << i;
         continue;
       }
-      const std::vector<int> want(all.index.begin() + all.offset[i], all.index.begin() + all.offset[i + 1]);
+      const std::vector<int> want(all.index.begin() + all.offset[i],
+                                  all.index.begin() + all.offset[i + 1]);
       ASSERT_EQ(std::vector<int>(begin, end), want) << "particle " << i;
-      for (auto k = static_cast<std::size_t>(some.offset[i]); k < static_cast<std::size_t>(some.offset[i + 1]); ++k) {
+      for (auto k = static_cast<std::size_t>(some.offset[i]);
+           k < static_cast<std::size_t>(some.offset[i + 1]); ++k) {
         ASSERT_EQ(some.dx[k], x[static_cast<std::size_t>(some.index[k])] - x[i]);
         unlisted_neighbours += listed[static_cast<std::size_t>(some.index[k])] == 0 ? 1 : 0;
       }
@@ -255,5 +269,56 @@ TEST(MpsNeighbourGrid, SameListWhenTheTeamBuildsIt) {
   }
   omp_set_num_threads(saved);
   EXPECT_GT(want2.index.size(), want.index.size());
+}
+#endif
+
+#if !defined(__SANITIZE_ADDRESS__)
+// 20,000 particles at one point: 4e8 pairs (8 GB) under an address-space cap. Inside a
+// team the bad_alloc is caught where it happens (an exception leaving an OpenMP construct
+// aborts): every thread returns, the list is empty and out_of_memory() says so; outside a
+// team build() throws std::bad_alloc once its own region has closed. (Not under ASan, whose
+// shadow memory needs terabytes of address space.)
+TEST(MpsNeighbourGrid, OutOfMemoryIsCaughtInsideTheTeam) {
+  const std::vector<double> x(20000, 0.5), y(20000, 0.5);
+  rlimit saved{};
+  ASSERT_EQ(getrlimit(RLIMIT_AS, &saved), 0);
+  std::ifstream statm("/proc/self/statm");
+  std::uint64_t pages = 0;
+  statm >> pages;
+  rlimit cap = saved;
+  cap.rlim_cur = pages * std::uint64_t(sysconf(_SC_PAGESIZE)) + (std::uint64_t(256) << 20);
+  NeighbourList list;
+  NeighbourGrid team_grid, own_grid;
+  bool threw = false;
+#ifdef _OPENMP
+  // Start the team before the cap: thread stacks are not what this is about.
+#pragma omp parallel num_threads(2)
+  { (void)omp_get_thread_num(); }
+#endif
+  ASSERT_EQ(setrlimit(RLIMIT_AS, &cap), 0);
+#pragma omp parallel num_threads(2)
+  team_grid.build(x, y, 1.0, list);
+  try {
+    own_grid.build(x, y, 1.0, list);
+  } catch (const std::bad_alloc&) {
+    threw = true;
+  }
+  ASSERT_EQ(setrlimit(RLIMIT_AS, &saved), 0);
+  EXPECT_TRUE(team_grid.out_of_memory());
+  EXPECT_TRUE(list.index.empty());
+  EXPECT_TRUE(
+      std::all_of(list.offset.begin(), list.offset.end(), [](std::int32_t o) { return o == 0; }));
+  EXPECT_TRUE(threw);
+  EXPECT_TRUE(own_grid.out_of_memory());
+  // Memory back: a new grid lists a small lattice as a brute-force search does.
+  std::vector<double> lx, ly;
+  lattice(10, 10, lx, ly);
+  NeighbourGrid fresh;
+  fresh.build(lx, ly, 0.021, list);
+  EXPECT_FALSE(fresh.out_of_memory());
+  std::size_t pairs = 0;
+  for (std::size_t i = 0; i < lx.size(); ++i)
+    pairs += brute_force_neighbours(lx, ly, i, 0.021).size();
+  EXPECT_EQ(list.index.size(), pairs);
 }
 #endif

@@ -6,6 +6,7 @@
 #include <cassert>
 #include <cmath>
 #include <cstddef>
+#include <new>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -31,7 +32,9 @@ void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>&
   cell_ = radius;
   const double span_x = (max_x - min_x_) / cell_, span_y = (max_y - min_y_) / cell_;
   nx_ = std::isfinite(span_x) ? static_cast<int>(std::min<double>(span_x, 4096.0)) + 1 : 1;
-  ny_ = std::isfinite(span_y) ? static_cast<int>(std::min<double>(span_y, double(kMaxCells / nx_))) + 1 : 1;
+  ny_ = std::isfinite(span_y)
+            ? static_cast<int>(std::min<double>(span_y, double(kMaxCells / nx_))) + 1
+            : 1;
   const std::size_t cells = static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_);
   cell_of_.resize(n);
   cell_start_.assign(cells + 1, 0);
@@ -62,9 +65,10 @@ void NeighbourGrid::bin(const std::vector<double>& x, const std::vector<double>&
 // count. dx, dy are stored so that the pair geometry later reads contiguous arrays instead
 // of gathering positions; they are the same doubles as x[j] - x[i]. With `listed`, only the
 // particles flagged there get a row; null lists all.
-std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vector<double>& y, double r2,
-                                   std::size_t begin, std::size_t end, std::vector<std::int32_t>& index,
-                                   std::vector<double>& dx, std::vector<double>& dy, std::int32_t* offset,
+std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vector<double>& y,
+                                   double r2, std::size_t begin, std::size_t end,
+                                   std::vector<std::int32_t>& index, std::vector<double>& dx,
+                                   std::vector<double>& dy, std::int32_t* offset,
                                    const std::uint8_t* listed) const {
   std::size_t count = 0;
   for (std::size_t i = begin; i < end; ++i) {
@@ -80,8 +84,10 @@ std::size_t NeighbourGrid::collect(const std::vector<double>& x, const std::vect
     for (int jy = std::max(cy - 1, 0); jy <= std::min(cy + 1, ny_ - 1); ++jy) {
       // The three cells of one grid row are consecutive in the sorted arrays, so a row of
       // candidates is one contiguous run, visited in the fixed cell-then-sorted order.
-      const auto k0 = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(jy * nx_ + x_lo)]);
-      const auto k1 = static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(jy * nx_ + x_hi) + 1]);
+      const auto k0 =
+          static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(jy * nx_ + x_lo)]);
+      const auto k1 =
+          static_cast<std::size_t>(cell_start_[static_cast<std::size_t>(jy * nx_ + x_hi) + 1]);
       if (index.size() < count + (k1 - k0)) {
         // Growth is value-initialised, and the buffers were cut to the last pair count: grow
         // by a sixteenth, not by doubling, so a build zeroes a little tail, not a whole list.
@@ -120,13 +126,20 @@ void NeighbourGrid::build(const std::vector<double>& x, const std::vector<double
   build_rows(x, y, radius, listed.data(), out);
 }
 
-void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<double>& y, double radius,
-                               const std::uint8_t* listed, NeighbourList& out) {
+// No exception may leave an OpenMP construct (the runtime would abort), so a bad_alloc is
+// caught where it happens and every thread learns of it after the next barrier, from a flag
+// that only that phase writes (and the next build's first phase resets). On failure the list is
+// left empty (every row, no pairs; the offsets keep their length, which only the first build,
+// outside a step, has to grow) and out_of_memory() says so from then on; opened outside a parallel
+// region, build() then throws std::bad_alloc once the region has closed.
+void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<double>& y,
+                               double radius, const std::uint8_t* listed, NeighbourList& out) {
   std::size_t t = 0, parts = 1;
 #ifdef _OPENMP
   if (omp_get_level() == 0) {  // called outside a parallel region: open one
 #pragma omp parallel
     build_rows(x, y, radius, listed, out);
+    if (out_of_memory()) throw std::bad_alloc();
     return;
   }
   t = static_cast<std::size_t>(omp_get_thread_num());
@@ -135,39 +148,76 @@ void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<d
   const std::size_t n = x.size();
   const double r2 = radius * radius;
   const bool split = parts > 1 && n >= 1024;
+  const auto empty_list = [&] {
+    ran_out_ = true;
+    out.clear_pairs();
+  };
 #pragma omp single
   {
-    bin(x, y, radius);
-    out.order.assign(sorted_.begin(), sorted_.end());
-    out.offset.resize(n + 1);
-    out.offset[0] = 0;
-    if (!split) {
-      const std::size_t pairs = collect(x, y, r2, 0, n, out.index, out.dx, out.dy, out.offset.data(), listed);
-      out.index.resize(pairs);
-      out.dx.resize(pairs);
-      out.dy.resize(pairs);
-    } else {
-      if (chunks_.size() < parts) chunks_.resize(parts);
-      chunk_base_.resize(parts + 1);
+    failed_collect_ = failed_join_ = false;
+    try {
+      bin(x, y, radius);
+      out.order.assign(sorted_.begin(), sorted_.end());
+      out.offset.resize(n + 1);
+      out.offset[0] = 0;
+      if (!split) {
+        const std::size_t pairs =
+            collect(x, y, r2, 0, n, out.index, out.dx, out.dy, out.offset.data(), listed);
+        out.index.resize(pairs);
+        out.dx.resize(pairs);
+        out.dy.resize(pairs);
+      } else {
+        if (chunks_.size() < parts) chunks_.resize(parts);
+        chunk_base_.resize(parts + 1);
+      }
+      failed_bin_ = false;
+    } catch (const std::bad_alloc&) {
+      failed_bin_ = true;
+      empty_list();
     }
   }
   if (!split) return;
+  // A thread that returns may start the next build, whose first phase resets the flags:
+  // every thread reads its flag before a barrier that the returning ones pass too.
+  if (failed_bin_) {
+#pragma omp barrier
+    return;
+  }
   // Each thread lists a contiguous range of particles into its own buffer, the same range
   // as its share of the step's static loops (so the pairs it writes stay in its cache); the
   // buffers are then joined in range order, so the list is the serial one for any thread
   // count.
   const std::size_t begin = n * t / parts, end = n * (t + 1) / parts;
   Pairs& mine = chunks_[t];
-  const std::size_t count = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data(), listed);
+  std::size_t count = 0;
+  try {
+    count = collect(x, y, r2, begin, end, mine.index, mine.dx, mine.dy, out.offset.data(), listed);
+  } catch (const std::bad_alloc&) {
+    failed_collect_ = true;  // std::atomic: several threads may fail
+  }
   chunk_base_[t + 1] = count;
 #pragma omp barrier
+  if (failed_collect_) {
+#pragma omp single
+    empty_list();
+    return;
+  }
 #pragma omp single
   {
     chunk_base_[0] = 0;
     for (std::size_t c = 0; c < parts; ++c) chunk_base_[c + 1] += chunk_base_[c];
-    out.index.resize(chunk_base_[parts]);
-    out.dx.resize(chunk_base_[parts]);
-    out.dy.resize(chunk_base_[parts]);
+    try {
+      out.index.resize(chunk_base_[parts]);
+      out.dx.resize(chunk_base_[parts]);
+      out.dy.resize(chunk_base_[parts]);
+    } catch (const std::bad_alloc&) {
+      failed_join_ = true;
+      empty_list();
+    }
+  }
+  if (failed_join_) {
+#pragma omp barrier
+    return;
   }
   const std::size_t base = chunk_base_[t];
   for (std::size_t i = begin; i < end; ++i) out.offset[i + 1] += static_cast<std::int32_t>(base);
@@ -178,8 +228,8 @@ void NeighbourGrid::build_rows(const std::vector<double>& x, const std::vector<d
 #pragma omp barrier
 }
 
-void NeighbourGrid::cell_order(const std::vector<double>& x, const std::vector<double>& y, double radius,
-                               std::vector<std::int32_t>& order) {
+void NeighbourGrid::cell_order(const std::vector<double>& x, const std::vector<double>& y,
+                               double radius, std::vector<std::int32_t>& order) {
   bin(x, y, radius);
   order = sorted_;
 }

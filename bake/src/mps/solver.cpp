@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <new>
 #include <string>
 
 #include "breakwave/bake/mps/pressure_solver.hpp"
@@ -82,6 +83,7 @@ Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<
   fluid_count_ = particles_.count(ParticleType::fluid);
   reorder();
   number_density();
+  if (out_of_memory()) throw std::bad_alloc();  // outside any parallel region here
   mark_free_surface();
 }
 

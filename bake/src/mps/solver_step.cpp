@@ -3,6 +3,7 @@
 // depend on the number of OpenMP threads.
 #include <algorithm>
 #include <cmath>
+#include <new>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -41,6 +42,9 @@ Status Solver::step() {
     number_density();
     pressure_source(dt, surface_count);
   }
+  if (out_of_memory())  // caught inside the region (number_density(), neighbour_grid.cpp)
+    return Status(StatusCode::out_of_memory, "out of memory building the neighbour list of " +
+                                                 std::to_string(particles_.size()) + " particles");
   last_.collisions = collisions;
   last_.surface_particles = surface_count;
   if (Status s = solve_pressure(); !s.ok()) return s;
@@ -191,10 +195,17 @@ void Solver::number_density() {
   const std::size_t pairs = neighbours_.index.size();
 #pragma omp single
   {
-    pair_wl_.resize(pairs);
-    inner_j_.resize(pairs);
-    inner_gx_.resize(pairs);
-    inner_gy_.resize(pairs);
+    try {
+      pair_wl_.resize(pairs);
+      inner_j_.resize(pairs);
+      inner_gx_.resize(pairs);
+      inner_gy_.resize(pairs);
+    } catch (const std::bad_alloc&) {
+      // No exception may leave an OpenMP construct: drop the list, so the loops below read
+      // no pair, and let step() (or the constructor) report it after the region.
+      out_of_memory_ = true;
+      neighbours_.clear_pairs();
+    }
   }
   const double rn = settings_.re_density * settings_.l0, rl = settings_.re_laplacian * settings_.l0;
   const double* dx = neighbours_.dx.data();

@@ -3,7 +3,9 @@
 // A lattice cell is "open" inside the tank and outside every solid; a solid cell becomes
 // a wall particle when its centre is within wall_layers l0 of an open cell centre, a dummy
 // particle within (wall_layers + dummy_layers) l0, and nothing further in.
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "breakwave/bake/scene.hpp"
 
@@ -30,13 +32,59 @@ struct Lattice {
     double best = 1e30;
     for (int dj = -reach; dj <= reach; ++dj)
       for (int di = -reach; di <= reach; ++di) {
-        if (open(x + di * l0, y + dj * l0)) best = std::min(best, std::sqrt(double(di * di + dj * dj)));
+        if (open(x + di * l0, y + dj * l0))
+          best = std::min(best, std::sqrt(double(di * di + dj * dj)));
       }
     return best;
   }
 };
 
 }  // namespace
+
+SceneCost estimate_cost(const Scene& scene) {
+  const double l0 = scene.solver.l0, width = scene.tank.width, height = scene.tank.height;
+  const double layers = scene.tank.wall_layers + scene.tank.dummy_layers;
+  SceneCost cost;
+  double fluid = 0.0;
+  // Each box's area in cells, clipped to the tank.
+  const auto cells = [&](double lo, double hi, double tank) {
+    return std::round(std::max(0.0, std::min(hi, tank) - std::max(lo, 0.0)) / l0);
+  };
+  for (const Box& b : scene.fluid)
+    fluid += cells(b.x_min, b.x_max, width) * cells(b.y_min, b.y_max, height);
+  // A band `layers` deep along every solid surface: the tank's floor and sides (a paddle is
+  // a side), each obstacle's outline, each slope's polyline.
+  double surface = width + 2.0 * height + 2.0 * layers * l0;
+  for (const Box& b : scene.obstacles) surface += 2.0 * ((b.x_max - b.x_min) + (b.y_max - b.y_min));
+  for (const Slope& sl : scene.slopes)
+    for (std::size_t i = 1; i < sl.x.size(); ++i)
+      surface += std::hypot(sl.x[i] - sl.x[i - 1], sl.y[i] - sl.y[i - 1]);
+  const double boundary = (surface / l0 + 2.0 * layers) * layers;
+  // Doubles, not integers, until here: l0 may make any count overflow a 64-bit integer.
+  const double limit = 1e18;
+  cost.fluid = static_cast<std::uint64_t>(std::min(fluid, limit));
+  cost.boundary = static_cast<std::uint64_t>(std::min(boundary, limit));
+  cost.bytes =
+      static_cast<std::uint64_t>(std::min((fluid + boundary) * double(kBytesPerParticle), limit));
+  return cost;
+}
+
+Status check_cost(const Scene& scene, std::uint64_t max_bytes) {
+  const SceneCost cost = estimate_cost(scene);
+  if (cost.bytes <= max_bytes) return Status::Ok();
+  const auto mib = [](std::uint64_t bytes) {
+    return std::to_string((bytes + (1u << 20) - 1) >> 20) + " MiB";
+  };
+  std::ostringstream l0;
+  l0 << scene.solver.l0;
+  return Status(StatusCode::invalid_argument,
+                scene.source + ": scene " + scene.name + " needs about " +
+                    std::to_string(cost.particles()) + " particles (" + std::to_string(cost.fluid) +
+                    " fluid, " + std::to_string(cost.boundary) +
+                    " wall and dummy) at physics.l0 = " + l0.str() + ", about " + mib(cost.bytes) +
+                    ", over the limit of " + mib(max_bytes) +
+                    " (--max-memory); raise physics.l0 or the limit");
+}
 
 Result<SceneParticles> build_particles(const Scene& scene) {
   const double l0 = scene.solver.l0;
@@ -59,7 +107,8 @@ Result<SceneParticles> build_particles(const Scene& scene) {
   const long j_max = static_cast<long>(std::ceil(tank.height / l0));
   const long cells = (i_max - i_min + 1) * (j_max - j_min + 1);
   if (cells > 50'000'000L)
-    return Status(StatusCode::invalid_argument, scene.source + ": tank.width x tank.height needs " + std::to_string(cells) +
+    return Status(StatusCode::invalid_argument, scene.source + ": tank.width x tank.height needs " +
+                                                    std::to_string(cells) +
                                                     " lattice cells at this l0 (limit 5e7)");
   out.particles.reserve(static_cast<std::size_t>(cells / 2));
   for (long j = j_min; j <= j_max; ++j) {
@@ -92,7 +141,8 @@ Result<SceneParticles> build_particles(const Scene& scene) {
     }
   }
   if (out.particles.count(mps::ParticleType::fluid) == 0)
-    return Status(StatusCode::invalid_argument, scene.source + ": the [[fluid]] boxes hold no fluid particle inside the tank");
+    return Status(StatusCode::invalid_argument,
+                  scene.source + ": the [[fluid]] boxes hold no fluid particle inside the tank");
   return out;
 }
 
@@ -101,13 +151,17 @@ Result<std::unique_ptr<mps::Solver>> make_solver(const Scene& scene) {
   if (!built.ok()) return built.status();
   mps::SolverSettings settings = scene.solver;
   const double margin = (scene.tank.wall_layers + scene.tank.dummy_layers + 1) * settings.l0;
-  const double left = scene.wavemaker ? scene.wavemaker->x - 0.5 * scene.wavemaker->motion.stroke : 0.0;
-  settings.domain_min_x = std::min(0.0, left) - margin - (scene.wavemaker ? 2.0 * settings.l0 : 0.0);
+  const double left =
+      scene.wavemaker ? scene.wavemaker->x - 0.5 * scene.wavemaker->motion.stroke : 0.0;
+  settings.domain_min_x =
+      std::min(0.0, left) - margin - (scene.wavemaker ? 2.0 * settings.l0 : 0.0);
   settings.domain_max_x = scene.tank.width + margin;
   settings.domain_min_y = -margin;
   settings.domain_max_y = 3.0 * scene.tank.height + 1.0;  // splashes may rise above the walls
-  auto solver = mps::Solver::create(settings, std::move(built.value().particles), std::move(built.value().motions));
-  if (!solver.ok()) return Status(solver.status().code(), scene.source + ": " + solver.status().message());
+  auto solver = mps::Solver::create(settings, std::move(built.value().particles),
+                                    std::move(built.value().motions));
+  if (!solver.ok())
+    return Status(solver.status().code(), scene.source + ": " + solver.status().message());
   return solver;
 }
 

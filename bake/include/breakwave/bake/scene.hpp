@@ -78,6 +78,24 @@ struct SceneParticles {
   std::vector<mps::PistonMotion> motions;
 };
 
+// What a scene will cost before any particle is placed: an upper estimate of the particle
+// count from the boxes, the tank's walls and the solids' surfaces at l0 (no lattice walk, so
+// it is instant for any l0), and the memory of the run at kBytesPerParticle each.
+struct SceneCost {
+  std::uint64_t fluid = 0, boundary = 0;  // boundary: wall and dummy particles
+  std::uint64_t bytes = 0;
+  std::uint64_t particles() const { return fluid + boundary; }
+};
+// Peak memory of a run per particle: 2.2-2.9 KiB measured (maximum resident size of
+// `simulate`, the wavemaker at l0 = 0.005 and 0.0025, 37k and 138k particles, 1-2 threads:
+// particles, neighbour lists, Poisson matrix and preconditioner), rounded up.
+inline constexpr std::uint64_t kBytesPerParticle = 3072;
+inline constexpr std::uint64_t kDefaultMaxMemory = std::uint64_t(4) << 30;  // 4 GiB
+SceneCost estimate_cost(const Scene& scene);
+// invalid_argument naming the scene, the particle count and both sizes when the estimate is
+// over max_bytes.
+Status check_cost(const Scene& scene, std::uint64_t max_bytes);
+
 // Places fluid, wall and dummy particles on the lattice of spacing l0.
 Result<SceneParticles> build_particles(const Scene& scene);
 // build_particles + Solver::create, with the domain box set around the tank.

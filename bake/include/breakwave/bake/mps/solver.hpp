@@ -81,6 +81,8 @@ class Solver {
   bool outside_domain(std::size_t i) const;
   void reorder();
   std::string where(std::size_t i) const;
+  // An allocation inside the step's parallel region failed (caught there; step() reports it).
+  bool out_of_memory() const { return out_of_memory_ || grid_.out_of_memory(); }
 
   SolverSettings settings_;
   Particles particles_;
@@ -88,6 +90,7 @@ class Solver {
   LatticeConstants lattice_;
   NeighbourGrid grid_;
   NeighbourList neighbours_;
+  bool out_of_memory_ = false;  // set by one thread, in a single construct
   std::unique_ptr<PressureSolver> pressure_;
   std::vector<double> ax_, ay_, dvx_, dvy_;  // scratch, sized once
   // Per neighbour-list entry at the post-collision positions: w(re_laplacian).
