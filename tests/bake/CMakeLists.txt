@@ -18,6 +18,22 @@ if(TARGET breakwave-bake)
     SOURCES bake_cli_test.cpp
     LIBS breakwave::bake
     LABELS unit)
-  target_compile_definitions(test_bake_cli PRIVATE BREAKWAVE_BAKE_TOOL="$<TARGET_FILE:breakwave-bake>")
   add_dependencies(test_bake_cli breakwave-bake)
+
+  # FIFOs, devices, huge files, hostile names and strings, memory limits (issue 15). Every
+  # child has an alarm; the TIMEOUT is the second guard against a hang.
+  breakwave_test(test_tool_safety
+    SOURCES tool_safety_test.cpp
+    LIBS breakwave_synthetic_asset breakwave::runtime
+    LABELS unit TIMEOUT 120)
+  add_dependencies(test_tool_safety breakwave-bake)
+  if(TARGET breakwave-bench)
+    target_compile_definitions(test_tool_safety PRIVATE BREAKWAVE_BENCH_TOOL="$<TARGET_FILE:breakwave-bench>")
+    add_dependencies(test_tool_safety breakwave-bench)
+  endif()
+  add_library(breakwave_tool_run STATIC tool_run.cpp)
+  target_compile_definitions(breakwave_tool_run PUBLIC BREAKWAVE_BAKE_TOOL="$<TARGET_FILE:breakwave-bake>")
+  breakwave_warnings(breakwave_tool_run)
+  target_link_libraries(test_bake_cli PRIVATE breakwave_tool_run)
+  target_link_libraries(test_tool_safety PRIVATE breakwave_tool_run)
 endif()
