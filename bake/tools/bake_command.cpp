@@ -149,6 +149,7 @@ int run_bake_command(const BakeOptions& o) {
   auto scene =
       bake::load_baked_scene(o.scene, preset.value(), o.overrides, &settings.bake_settings);
   if (!scene.ok()) return fail(scene.status().message());
+  for (const std::string& note : scene.value().notes) std::fprintf(stderr, "%s\n", note.c_str());
   if (Status s = bake::check_cost(scene.value(), o.max_memory); !s.ok())
     return fail(s.message() + "; " + o.out + " not written");
   // grid: the paper's border on grid points; bilinear/quadratic: sub-cell refinement.

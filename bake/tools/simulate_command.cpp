@@ -125,6 +125,7 @@ int run_simulate(const SimulateOptions& o) {
   auto scene = bake::load_scene(o.scene, o.overrides);
   if (!scene.ok()) return fail(progress, scene.status().message());
   const bake::Scene& s = scene.value();
+  for (const std::string& note : s.notes) std::fprintf(stderr, "%s\n", note.c_str());
   if (Status st = bake::check_cost(s, o.max_memory); !st.ok()) return fail(progress, st.message());
   try {
     return simulate(o, s, progress);

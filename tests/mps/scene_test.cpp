@@ -196,6 +196,63 @@ TEST(MpsScene, WavemakerPaddleMoves) {
   EXPECT_FALSE(bad.ok());
 }
 
+// A box holds the lattice cells whose centres lie in [min, max): edges on multiples of l0
+// fill exactly the box; an edge on a particle centre snaps down (the dam column of
+// 0.25 m at l0 = 0.02 is 12 columns, 0.24 m, not 13), and the tools are told.
+TEST(MpsScene, BoxesFillTheCellsWhoseCentresTheyHold) {
+  EXPECT_EQ(cells_across(0.0, 0.25, 0.01).count(), 25);
+  EXPECT_EQ(cells_across(0.0, 0.25, 0.02).count(), 12);
+  EXPECT_EQ(cells_across(0.06, 0.3, 0.04).begin, 1);    // the tie at the left edge goes down too
+  EXPECT_EQ(cells_across(0.0, 0.35, 0.04).count(), 9);  // 8.75 cells: nearest lattice line
+  const CellSpan left = cells_across(0.0, 0.1, 0.02), right = cells_across(0.1, 0.2, 0.02);
+  EXPECT_EQ(left.end, right.begin);  // boxes sharing an edge share no cell
+
+  const std::string dam =
+      "[physics]\nl0 = 0.02\n[time]\nend = 0.1\n[tank]\nwidth = 1.0\nheight = 0.6\n"
+      "[[fluid]]\nx = [0.0, 0.25]\ny = [0.0, 0.5]\n";
+  auto s = parse_scene(dam, "dam.toml");
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  auto built = build_particles(s.value());
+  ASSERT_TRUE(built.ok());
+  double x_max = 0.0, y_max = 0.0;
+  for (std::size_t i = 0; i < built->particles.size(); ++i)
+    if (built->particles.type[i] == ParticleType::fluid) {
+      x_max = std::max(x_max, built->particles.x[i]);
+      y_max = std::max(y_max, built->particles.y[i]);
+    }
+  EXPECT_EQ(built->particles.count(ParticleType::fluid), 12u * 25u);
+  EXPECT_NEAR(x_max + 0.01, 0.24, 1e-12);  // the cells end at 0.24, the particles half a cell in
+  EXPECT_NEAR(y_max + 0.01, 0.5, 1e-12);
+  ASSERT_EQ(s->notes.size(), 1u);
+  EXPECT_NE(s->notes[0].find("dam.toml:9: note: fluid[0].x = [0, 0.25] fills [0, 0.24]"),
+            std::string::npos)
+      << s->notes[0];
+  // The default tank's box is on the lattice: no note.
+  auto aligned = parse_scene(kTank, "tank.toml");
+  ASSERT_TRUE(aligned.ok());
+  EXPECT_TRUE(aligned->notes.empty());
+}
+
+// physics.l0 = 0.2 on the dam break: a 1 x 2 block. Valid solver input, but a warning
+// names the key, its line and the count.
+TEST(MpsScene, FluidBlockFewParticlesAcrossIsAWarning) {
+  const std::string dam =
+      "[physics]\nl0 = 0.2\n[time]\nend = 0.1\n[tank]\nwidth = 1.0\nheight = 0.6\n"
+      "[[fluid]]\nx = [0.0, 0.25]\ny = [0.0, 0.5]\n";
+  auto s = parse_scene(dam, "dam.toml");
+  ASSERT_TRUE(s.ok()) << s.status().message();
+  std::string all;
+  for (const std::string& n : s->notes) all += n + "\n";
+  EXPECT_NE(all.find("dam.toml:9: warning: fluid[0].x = [0, 0.25] fills 1 particle(s) across at "
+                     "physics.l0 = 0.2"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("dam.toml:10: warning: fluid[0].y"), std::string::npos) << all;
+  auto fine = parse_scene(dam, "dam.toml", {"physics.l0=0.01"});
+  ASSERT_TRUE(fine.ok());
+  EXPECT_TRUE(fine->notes.empty());
+}
+
 // An output interval under the step put every step's snapshot count into an endless loop
 // (1e-300 passed before): refused, naming the key, its line and the step it is under.
 TEST(MpsScene, OutputIntervalBelowTheTimeStepIsRefused) {

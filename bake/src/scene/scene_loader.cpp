@@ -115,6 +115,7 @@ class TableReader {
       fail(key, node, "must be [min, max] with min < max");
     return {lo, hi};
   }
+  const std::string& prefix() const { return prefix_; }
   void check_unknown() const {
     if (table_ == nullptr) return;
     for (auto&& [k, v] : *table_) {
@@ -176,12 +177,51 @@ void apply_override(toml::table& root, const std::string& assignment) {
   }
 }
 
-Box read_box(const toml::table* t, const std::string& prefix, const std::string& file) {
-  TableReader r(t, prefix, file);
+// A fluid block should have this many particles across: MPS's kernels reach 2.1 l0 (number
+// density) and 3.1 l0 (Laplacian), so in a thinner block no particle has fluid all round:
+// it is all free surface, where the pressure is zero, and nothing resolves its pressure.
+// A warning, not an error: such a block is valid solver input (a lone falling particle is a
+// unit test), and a draft preset of a small scene may come close.
+constexpr long kFewFluidCells = 4;
+
+// The lattice cells of box `b` (cells_across), clipped to the tank interior: a warning in
+// `s.notes` for a fluid block too thin to simulate, a note when an edge snapped to the lattice.
+void check_box_cells(TableReader& r, const toml::table* t, const Box& b, bool fluid, Scene& s) {
+  const double l0 = s.solver.l0;
+  const auto axis = [&](const std::string& key, double lo, double hi, double tank) {
+    lo = std::max(lo, 0.0);
+    hi = std::min(hi, tank);
+    if (hi <= lo) return;  // outside the tank: build_particles says so for fluid
+    const CellSpan cells = cells_across(lo, hi, l0);
+    const std::string at = r.where(t->get(key)) + ": ";
+    std::ostringstream stated;
+    stated << r.prefix() << key << " = [" << lo << ", " << hi << "] fills ";
+    if (fluid && cells.count() < kFewFluidCells) {
+      std::ostringstream why;
+      why << at << "warning: " << stated.str() << cells.count()
+          << " particle(s) across at physics.l0 = " << l0 << ", fewer than " << kFewFluidCells
+          << ": the block is all free surface, no pressure holds it up";
+      s.notes.push_back(why.str());
+    }
+    const double filled_lo = double(cells.begin) * l0, filled_hi = double(cells.end) * l0;
+    if (std::abs(filled_lo - lo) > 1e-9 * l0 || std::abs(filled_hi - hi) > 1e-9 * l0) {
+      std::ostringstream note;
+      note << at << "note: " << stated.str() << "[" << filled_lo << ", " << filled_hi
+           << "] at physics.l0 = " << l0 << " (box edges snap to multiples of l0)";
+      s.notes.push_back(note.str());
+    }
+  };
+  axis("x", b.x_min, b.x_max, s.tank.width);
+  axis("y", b.y_min, b.y_max, s.tank.height);
+}
+
+Box read_box(const toml::table* t, const std::string& prefix, bool fluid, Scene& s) {
+  TableReader r(t, prefix, s.source);
   Box b;
   std::tie(b.x_min, b.x_max) = r.range("x");
   std::tie(b.y_min, b.y_max) = r.range("y");
   r.check_unknown();
+  check_box_cells(r, t, b, fluid, s);
   return b;
 }
 
@@ -313,10 +353,10 @@ Scene read_scene(const toml::table& root, const std::string& file) {
     tank.fail("height", tank_table->get("height"), "must be at least 2 l0");
 
   for_each_table(top, "fluid", [&](const toml::table* t, const std::string& p) {
-    s.fluid.push_back(read_box(t, p, file));
+    s.fluid.push_back(read_box(t, p, true, s));
   });
   for_each_table(top, "obstacle", [&](const toml::table* t, const std::string& p) {
-    s.obstacles.push_back(read_box(t, p, file));
+    s.obstacles.push_back(read_box(t, p, false, s));
   });
   for_each_table(top, "slope", [&](const toml::table* t, const std::string& p) {
     s.slopes.push_back(read_slope(t, p, file));

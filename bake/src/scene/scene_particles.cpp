@@ -2,7 +2,8 @@
 // floor and fluid share one lattice and the initial number density is the lattice n0.
 // A lattice cell is "open" inside the tank and outside every solid; a solid cell becomes
 // a wall particle when its centre is within wall_layers l0 of an open cell centre, a dummy
-// particle within (wall_layers + dummy_layers) l0, and nothing further in.
+// particle within (wall_layers + dummy_layers) l0, and nothing further in. Fluid and
+// obstacle boxes cover whole cells (cells_across, scene.hpp).
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -12,34 +13,52 @@
 namespace breakwave::bake {
 namespace {
 
+struct CellBox {
+  CellSpan x, y;
+  bool holds(long i, long j) const { return x.holds(i) && y.holds(j); }
+};
+
+CellBox cells_of(const Box& b, double l0) {
+  return {cells_across(b.x_min, b.x_max, l0), cells_across(b.y_min, b.y_max, l0)};
+}
+
 struct Lattice {
   const Scene& scene;
   double l0;
   double left;  // left end of the open region (the tank wall, or behind the paddle's stroke)
+  std::vector<CellBox> obstacles;
 
-  bool in_solid_body(double x, double y) const {
-    for (const Box& b : scene.obstacles)
-      if (b.contains(x, y)) return true;
+  double centre(long i) const { return (double(i) + 0.5) * l0; }
+  bool in_solid_body(long i, long j) const {
+    for (const CellBox& b : obstacles)
+      if (b.holds(i, j)) return true;
     for (const Slope& s : scene.slopes)
-      if (s.below(x, y)) return true;
+      if (s.below(centre(i), centre(j))) return true;
     return false;
   }
-  bool open(double x, double y) const {
-    return x > left && x < scene.tank.width && y > 0.0 && !in_solid_body(x, y);
+  bool open(long i, long j) const {
+    const double x = centre(i), y = centre(j);
+    return x > left && x < scene.tank.width && y > 0.0 && !in_solid_body(i, j);
   }
-  // Distance in l0 from (x, y) to the nearest open cell centre, searching `reach` cells.
-  double depth(double x, double y, int reach) const {
+  // Distance in l0 from cell (i, j) to the nearest open cell centre, searching `reach` cells.
+  double depth(long i, long j, int reach) const {
     double best = 1e30;
     for (int dj = -reach; dj <= reach; ++dj)
       for (int di = -reach; di <= reach; ++di) {
-        if (open(x + di * l0, y + dj * l0))
-          best = std::min(best, std::sqrt(double(di * di + dj * dj)));
+        if (open(i + di, j + dj)) best = std::min(best, std::sqrt(double(di * di + dj * dj)));
       }
     return best;
   }
 };
 
 }  // namespace
+
+CellSpan cells_across(double min, double max, double l0) {
+  // Centre (i + 1/2) l0 in [min, max) <=> i in [min / l0 - 1/2, max / l0 - 1/2).
+  constexpr double kTie = 1e-9;
+  return {static_cast<long>(std::ceil(min / l0 - 0.5 - kTie)),
+          static_cast<long>(std::ceil(max / l0 - 0.5 - kTie))};
+}
 
 SceneCost estimate_cost(const Scene& scene) {
   const double l0 = scene.solver.l0, width = scene.tank.width, height = scene.tank.height;
@@ -100,7 +119,10 @@ Result<SceneParticles> build_particles(const Scene& scene) {
     left = paddle - 0.5 * scene.wavemaker->motion.stroke - 2.0 * l0;
     out.motions.push_back(scene.wavemaker->motion);
   }
-  const Lattice lattice{scene, l0, left};
+  Lattice lattice{scene, l0, left, {}};
+  for (const Box& b : scene.obstacles) lattice.obstacles.push_back(cells_of(b, l0));
+  std::vector<CellBox> fluid;
+  for (const Box& b : scene.fluid) fluid.push_back(cells_of(b, l0));
   const long i_min = static_cast<long>(std::floor(left / l0)) - layers - 1;
   const long i_max = static_cast<long>(std::ceil(tank.width / l0)) + layers + 1;
   const long j_min = -layers - 1;
@@ -112,10 +134,10 @@ Result<SceneParticles> build_particles(const Scene& scene) {
                                                     " lattice cells at this l0 (limit 5e7)");
   out.particles.reserve(static_cast<std::size_t>(cells / 2));
   for (long j = j_min; j <= j_max; ++j) {
-    const double y = (double(j) + 0.5) * l0;
+    const double y = lattice.centre(j);
     if (y > tank.height) continue;
     for (long i = i_min; i <= i_max; ++i) {
-      const double x = (double(i) + 0.5) * l0;
+      const double x = lattice.centre(i);
       if (scene.wavemaker && x < paddle && y > 0.0) {
         // Paddle: layers counted from its face; behind it the tank is empty.
         const double k = (paddle - x) / l0;
@@ -125,15 +147,15 @@ Result<SceneParticles> build_particles(const Scene& scene) {
           out.particles.push(mps::ParticleType::dummy, x, y, 0);
         continue;
       }
-      if (lattice.open(x, y)) {
-        for (const Box& b : scene.fluid)
-          if (b.contains(x, y)) {
+      if (lattice.open(i, j)) {
+        for (const CellBox& b : fluid)
+          if (b.holds(i, j)) {
             out.particles.push(mps::ParticleType::fluid, x, y);
             break;
           }
         continue;
       }
-      const double d = lattice.depth(x, y, layers);
+      const double d = lattice.depth(i, j, layers);
       if (d < tank.wall_layers + eps)
         out.particles.push(mps::ParticleType::wall, x, y);
       else if (d < layers + eps)

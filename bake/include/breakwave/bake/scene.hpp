@@ -22,10 +22,19 @@ namespace breakwave::bake {
 
 struct Box {
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
-  bool contains(double x, double y) const {
-    return x >= x_min && x <= x_max && y >= y_min && y <= y_max;
-  }
 };
+
+// Lattice cells [begin, end) along one axis. Cell i spans [i l0, (i + 1) l0], its particle
+// at the centre (i + 1/2) l0. A box [min, max) holds the cells whose centres lie in it (to
+// 1e-9 of a cell), so each edge snaps to the nearest multiple of l0, a tie (an edge on a
+// centre) downward: a box whose edges are multiples of l0 fills exactly its own area, and
+// boxes that share an edge share no cell.
+struct CellSpan {
+  long begin = 0, end = 0;
+  long count() const { return end > begin ? end - begin : 0; }
+  bool holds(long i) const { return i >= begin && i < end; }
+};
+CellSpan cells_across(double min, double max, double l0);
 
 // Solid below a polyline (x strictly increasing), over the polyline's x range: a beach
 // slope, a step, a reef.
@@ -58,6 +67,9 @@ struct Scene {
   std::vector<Box> obstacles;  // solid boxes inside the tank
   std::vector<Slope> slopes;
   std::optional<Wavemaker> wavemaker;
+  // What the tools print before a run ("FILE:LINE: note: ..."): e.g. a box edge that
+  // snapped to the lattice.
+  std::vector<std::string> notes;
 };
 
 // A scene file is at most this large (1 MiB; the shipped ones are 1-4 KiB).
