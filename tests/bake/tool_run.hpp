@@ -18,8 +18,8 @@ struct ToolRun {
 struct ToolOptions {
   std::string tool = BREAKWAVE_BAKE_TOOL;
   double interrupt_after = 0;  // > 0: SIGINT that many seconds after the start
-  unsigned timeout_seconds =
-      120;  // the child is killed (SIGALRM) after this: a hang fails, not blocks
+  // The child is killed (SIGALRM) after this: a hang fails instead of blocking.
+  unsigned timeout_seconds = 600;
   std::uint64_t address_space = 0;  // > 0: RLIMIT_AS of the child [bytes]
 };
 

@@ -47,7 +47,9 @@ class ToolSafety : public ::testing::Test {
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
+  // 60 s: each run here takes well under a second (a hang is what the alarm is for).
   ToolRun run(const std::vector<std::string>& args, breakwave::test::ToolOptions options = {}) {
+    options.timeout_seconds = 60;
     return run_tool(args, dir_ / "log.txt", options);
   }
   // A failure is one line (plus any scene notes) that names `what`; the tool was not killed.
@@ -199,7 +201,8 @@ TEST_F(ToolSafety, InfoEscapesControlCharacters) {
 }
 
 // l0 = 3e-4 over the dam-break tank: 1.4 million particles, refused with the numbers before
-// any is placed (the child never grows past a few MiB); --max-memory moves the line.
+// any is placed (the child stays under 256 MiB, also under ASan; placing them took 8 GB);
+// --max-memory moves the line.
 TEST_F(ToolSafety, SceneOverTheMemoryLimitIsRefusedBeforeAllocating) {
   const fs::path out = dir_ / "out";
   ToolRun r = run({"simulate", kDamBreak, "--out", out.string(), "--set", "physics.l0=3e-4"});
@@ -207,10 +210,10 @@ TEST_F(ToolSafety, SceneOverTheMemoryLimitIsRefusedBeforeAllocating) {
                  "scene dambreak needs about 1425377 particles (1388611 fluid, 36766 wall and "
                  "dummy) at physics.l0 = "
                  "0.0003, about 4176 MiB, over the limit of 4096 MiB (--max-memory)");
-  EXPECT_LT(r.max_rss_kib, 64 * 1024);
+  EXPECT_LT(r.max_rss_kib, 256 * 1024);
   r = run({"bake", kDamBreak, "-o", (dir_ / "x.bwave").string(), "--set", "physics.l0=3e-4"});
   expect_refused(r, "over the limit of 4096 MiB");
-  EXPECT_LT(r.max_rss_kib, 64 * 1024);
+  EXPECT_LT(r.max_rss_kib, 256 * 1024);
   // The shipped scene needs 8 MiB: under a 100M limit, over a 1M one.
   r = run({"simulate", kDamBreak, "--out", out.string(), "--max-memory", "1M", "--set",
            "time.end=0.002"});
