@@ -5,6 +5,7 @@
 // or an out-of-range value is an error naming the key and its line.
 #pragma once
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -21,8 +22,19 @@ namespace breakwave::bake {
 
 struct Box {
   double x_min = 0.0, x_max = 0.0, y_min = 0.0, y_max = 0.0;
-  bool contains(double x, double y) const { return x >= x_min && x <= x_max && y >= y_min && y <= y_max; }
 };
+
+// Lattice cells [begin, end) along one axis. Cell i spans [i l0, (i + 1) l0], its particle
+// at the centre (i + 1/2) l0. A box [min, max) holds the cells whose centres lie in it (to
+// 1e-9 of a cell), so each edge snaps to the nearest multiple of l0, a tie (an edge on a
+// centre) downward: a box whose edges are multiples of l0 fills exactly its own area, and
+// boxes that share an edge share no cell.
+struct CellSpan {
+  long begin = 0, end = 0;
+  long count() const { return end > begin ? end - begin : 0; }
+  bool holds(long i) const { return i >= begin && i < end; }
+};
+CellSpan cells_across(double min, double max, double l0);
 
 // Solid below a polyline (x strictly increasing), over the polyline's x range: a beach
 // slope, a step, a reef.
@@ -47,16 +59,26 @@ struct Scene {
   std::string name;
   std::string source;  // file the scene came from
   mps::SolverSettings solver;
-  double end_time = 1.0;         // [s]
-  double output_interval = 0.05; // [s] between snapshots
-  double spin_up = 0.0;          // [s] simulated before the first snapshot
+  double end_time = 1.0;          // [s]
+  double output_interval = 0.05;  // [s] between snapshots
+  double spin_up = 0.0;           // [s] simulated before the first snapshot
   Tank tank;
-  std::vector<Box> fluid;        // water boxes (minus solids)
-  std::vector<Box> obstacles;    // solid boxes inside the tank
+  std::vector<Box> fluid;      // water boxes (minus solids)
+  std::vector<Box> obstacles;  // solid boxes inside the tank
   std::vector<Slope> slopes;
   std::optional<Wavemaker> wavemaker;
+  // What the tools print before a run ("FILE:LINE: note: ..."): e.g. a box edge that
+  // snapped to the lattice.
+  std::vector<std::string> notes;
 };
 
+// A scene file is at most this large (1 MiB; the shipped ones are 1-4 KiB).
+inline constexpr std::uint64_t kMaxSceneBytes = std::uint64_t(1) << 20;
+
+// The text of a scene file: io_error naming the path for a file that is not a regular file
+// (a FIFO, a device, a directory: refused before any read could block), invalid_argument
+// for one over kMaxSceneBytes.
+Result<std::string> read_scene_text(const std::string& path);
 // Reads a scene file; `overrides` are "dotted.key=value" with a TOML value (a bare word
 // is taken as a string).
 Result<Scene> load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
@@ -67,6 +89,24 @@ struct SceneParticles {
   mps::Particles particles;
   std::vector<mps::PistonMotion> motions;
 };
+
+// What a scene will cost before any particle is placed: an upper estimate of the particle
+// count from the boxes, the tank's walls and the solids' surfaces at l0 (no lattice walk, so
+// it is instant for any l0), and the memory of the run at kBytesPerParticle each.
+struct SceneCost {
+  std::uint64_t fluid = 0, boundary = 0;  // boundary: wall and dummy particles
+  std::uint64_t bytes = 0;
+  std::uint64_t particles() const { return fluid + boundary; }
+};
+// Peak memory of a run per particle: 2.2-2.9 KiB measured (maximum resident size of
+// `simulate`, the wavemaker at l0 = 0.005 and 0.0025, 37k and 138k particles, 1-2 threads:
+// particles, neighbour lists, Poisson matrix and preconditioner), rounded up.
+inline constexpr std::uint64_t kBytesPerParticle = 3072;
+inline constexpr std::uint64_t kDefaultMaxMemory = std::uint64_t(4) << 30;  // 4 GiB
+SceneCost estimate_cost(const Scene& scene);
+// invalid_argument naming the scene, the particle count and both sizes when the estimate is
+// over max_bytes.
+Status check_cost(const Scene& scene, std::uint64_t max_bytes);
 
 // Places fluid, wall and dummy particles on the lattice of spacing l0.
 Result<SceneParticles> build_particles(const Scene& scene);
