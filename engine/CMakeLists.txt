@@ -23,7 +23,7 @@ target_link_libraries(breakwave_engine PUBLIC breakwave::runtime SDL2::SDL2 Open
 breakwave_warnings(breakwave_engine)
 
 # The tools' frame source (an asset file or the synthetic asset), shared by play and bench.
-add_library(breakwave_tool_support STATIC tools/wave_source.cpp tools/tool_options.cpp)
+add_library(breakwave_tool_support STATIC tools/wave_source.cpp tools/tool_options.cpp tools/tool_session.cpp)
 target_link_libraries(breakwave_tool_support PUBLIC breakwave::engine CLI11::CLI11)
 breakwave_warnings(breakwave_tool_support)
 

@@ -8,6 +8,8 @@ out vec4 v_color;
 void main() {
   gl_Position = u_view_proj * vec4(a_position_size.xyz, 1.0);
   // Perspective size: world diameter over distance (clip w) in pixels.
-  gl_PointSize = clamp(a_position_size.w * u_pixels_per_unit / max(gl_Position.w, 1e-4), 1.0, u_max_point_size);
-  v_color = a_color;
+  float size = a_position_size.w * u_pixels_per_unit / max(gl_Position.w, 1e-4);
+  gl_PointSize = clamp(size, 1.0, u_max_point_size);
+  // A droplet smaller than a pixel covers only part of it: fade it instead of growing it.
+  v_color = vec4(a_color.rgb, a_color.a * clamp(size, 0.0, 1.0));
 }

@@ -1,10 +1,14 @@
 // Water: Schlick-Fresnel blend of the sky's reflection and the refracted scene below,
-// the latter absorbed by the thickness of water the ray crosses; a sun glint; foam.
-// Assembled after version330.glsl (and water_lean.glsl for the lean path) and
-// sky_common.glsl, which declares u_sun_dir and u_sun_color. The lean path reads no
-// texture: the deep-water colour stands for what is below, and the sky is evaluated per
-// pixel (on llvmpipe cheaper than the cube-map fetch; measured 4-6 ms of 41-47 ms CPU per
-// 100k-triangle frame at 1280x720).
+// the latter absorbed by the thickness of water the ray crosses (depth colour); light
+// scattered through a thin lip; a sun glint; foam (foam.glsl). The wave mesh and the
+// ocean around it (renderer's ocean pass) both use this program, so they shade alike.
+// Assembled after version330.glsl (and water_lean.glsl for the lean path, water_flat.glsl
+// for the ocean: a flat sheet at still water has no tilt to bend the refraction by, no
+// crest to light through and no foam, so those terms, zero there, are not evaluated),
+// sky_common.glsl, which declares u_sun_dir and u_sun_color, and foam.glsl. The lean path
+// reads no texture: the deep-water colour stands for what is below, and the sky is
+// evaluated per pixel (on llvmpipe cheaper than the cube-map fetch; measured 4-6 ms of
+// 41-47 ms CPU per 100k-triangle frame at 1280x720).
 in vec4 v_world_foam;  // xyz: world position, w: foam
 in vec3 v_normal;
 uniform samplerCube u_sky;
@@ -16,8 +20,10 @@ uniform vec2 u_inv_viewport;
 uniform vec2 u_depth_params;       // (near, far) of the perspective projection
 uniform vec3 u_absorption;         // per-channel extinction [1/m]: red dies first
 uniform vec3 u_scatter_color;      // colour of deep water, what replaces absorbed light
+uniform vec3 u_shallow_color;      // in-scattered colour of thin water (the lit lip)
 uniform float u_refraction_scale;  // screen-space offset per unit normal tilt per metre
 uniform float u_glint_power;
+uniform vec2 u_crest;              // (still-water y [m], 1 / wave height [1/m])
 out vec4 o_color;
 
 const float kF0 = 0.02;  // reflectance at normal incidence for water, ((1.33 - 1) / (1.33 + 1))^2
@@ -33,21 +39,29 @@ void main() {
   float v_foam = v_world_foam.w;
   vec3 n = normalize(v_normal);
   vec3 v = normalize(u_eye - v_world);
-  if (dot(n, v) < 0.0) n = -n;  // the inside of an overturning lip faces the camera
+  bool underside = dot(n, v) < 0.0;
+  if (underside) n = -n;  // the inside of an overturning lip faces the camera
   float cos_theta = clamp(dot(n, v), 0.0, 1.0);
   float m = 1.0 - cos_theta, m2 = m * m;
   float fresnel = kF0 + (1.0 - kF0) * (m2 * m2 * m);  // Schlick 1994; (1 - cos)^5 without pow()
   vec3 r = reflect(-v, n);
-#ifdef BREAKWAVE_LEAN_WATER
-  vec3 reflected = sky_radiance(r);
-  vec3 refracted = u_scatter_color;
+#if defined(BREAKWAVE_LEAN_WATER) || defined(BREAKWAVE_FLAT_WATER)
+  vec3 reflected = sky_radiance(r);  // the same sky as the cube map, cheaper than its fetch on llvmpipe
 #else
   vec3 reflected = texture(u_sky, r).rgb;
+#endif
+#ifdef BREAKWAVE_LEAN_WATER
+  vec3 refracted = u_scatter_color;
+#else
   vec3 refracted;
   {
     vec2 uv = gl_FragCoord.xy * u_inv_viewport;
     float surface = linear_depth(gl_FragCoord.z);
     float behind = linear_depth(texture(u_scene_depth, uv).r);
+#ifdef BREAKWAVE_FLAT_WATER
+    vec2 uv_bent = uv;
+    float behind_bent = behind;
+#else
     // Bend the lookup by the view-space tilt of the normal, more through thicker water.
     vec2 tilt = (mat3(u_view) * n).xy;
     vec2 uv_bent = uv - tilt * u_refraction_scale * min(behind - surface, 1.0) / surface;
@@ -56,15 +70,40 @@ void main() {
       uv_bent = uv;
       behind_bent = behind;
     }
+#endif
     float thickness = max(behind_bent - surface, 0.0);
     vec3 transmittance = exp(-u_absorption * thickness);  // Beer-Lambert
-    refracted = mix(u_scatter_color, texture(u_scene_color, uv_bent).rgb, transmittance);
+    // Depth colour: shallow water in-scatters a lighter green-blue, deep water the dark one.
+    vec3 body = mix(u_scatter_color, u_shallow_color, exp(-0.8 * thickness));
+#ifdef BREAKWAVE_FLAT_WATER
+    // Over deep water nothing shows through: skip the fetch (most of the open ocean).
+    refracted = body;
+    if (transmittance.b > 0.004) refracted = mix(body, texture(u_scene_color, uv_bent).rgb, transmittance);
+#else
+    refracted = mix(body, texture(u_scene_color, uv_bent).rgb, transmittance);
+#endif
   }
 #endif
 
   vec3 color = mix(refracted, reflected, fresnel);
   float glint = pow(max(dot(r, u_sun_dir), 0.0), u_glint_power);
-  color += u_sun_color * glint * 3.0 * (1.0 - v_foam);
-  color = mix(color, vec3(0.92, 0.95, 0.97) * (0.55 + 0.45 * max(n.y, 0.0)), clamp(v_foam, 0.0, 1.0));
+#ifdef BREAKWAVE_FLAT_WATER
+  color += u_sun_color * glint * 3.0;
+#else
+  // Light through the thin lip: no depth of the wave itself is at hand, so the thickness
+  // is estimated from cues: the underside of a curl (the normal faced away), high on the
+  // crest, and seen edge-on (a sheet is thinnest along its normal, so a grazing view sees
+  // the most light through its thin edge). Strongest against the sun (forward scattering).
+  float crest = clamp((v_world.y - u_crest.x) * u_crest.y, 0.0, 1.0);
+  float thin = crest * (underside ? 1.0 : m2);
+  float against_sun = max(dot(-v, u_sun_dir), 0.0);
+  vec3 scattered = u_shallow_color * u_sun_color * thin * (0.35 + 0.65 * against_sun * against_sun);
+
+  color += scattered;
+  float foam = foam_cover(v_foam, v_world);
+  color += u_sun_color * glint * 3.0 * (1.0 - foam);
+  vec3 foam_color = vec3(0.92, 0.95, 0.97) * (0.6 + 0.4 * max(n.y, 0.0)) + 0.15 * u_sun_color * max(dot(n, u_sun_dir), 0.0);
+  color = mix(color, foam_color, foam);
+#endif
   o_color = vec4(color, 1.0);
 }

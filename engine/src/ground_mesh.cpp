@@ -1,28 +1,84 @@
-// The ground or wharf mesh: a 2D profile extruded along z.
+// The ground or wharf mesh, and the world around the wave.
 #include "ground_mesh.hpp"
 
 #include <cmath>
 
 namespace breakwave::engine::detail {
 
+void build_ground_mesh(std::span<const Vec2f> profile, float scale, std::span<const float> z_breaks,
+                       std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices) {
+  for (size_t k = 1; k < z_breaks.size(); ++k) {
+    const float z0 = z_breaks[k - 1], z1 = z_breaks[k];
+    for (size_t i = 1; i < profile.size(); ++i) {
+      const float x0 = profile[i - 1].x * scale, y0 = profile[i - 1].y * scale;
+      const float x1 = profile[i].x * scale, y1 = profile[i].y * scale;
+      const float dx = x1 - x0, dy = y1 - y0;
+      const float length = std::sqrt(dx * dx + dy * dy);
+      if (!(length > 0.0f)) continue;
+      const float nx = -dy / length, ny = dx / length;
+      const auto base = static_cast<uint32_t>(vertices.size());
+      vertices.push_back({x0, y0, z0, nx, ny, 0.0f});
+      vertices.push_back({x1, y1, z0, nx, ny, 0.0f});
+      vertices.push_back({x1, y1, z1, nx, ny, 0.0f});
+      vertices.push_back({x0, y0, z1, nx, ny, 0.0f});
+      for (uint32_t c : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(base + c);
+    }
+  }
+}
+
 void build_ground_mesh(std::span<const Vec2f> profile, float scale, float z_min, float z_max,
                        std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices) {
   vertices.clear();
   indices.clear();
-  for (size_t i = 1; i < profile.size(); ++i) {
-    const float x0 = profile[i - 1].x * scale, y0 = profile[i - 1].y * scale;
-    const float x1 = profile[i].x * scale, y1 = profile[i].y * scale;
-    const float dx = x1 - x0, dy = y1 - y0;
-    const float length = std::sqrt(dx * dx + dy * dy);
-    if (!(length > 0.0f)) continue;
-    const float nx = -dy / length, ny = dx / length;
-    const auto base = static_cast<uint32_t>(vertices.size());
-    vertices.push_back({x0, y0, z_min, nx, ny, 0.0f});
-    vertices.push_back({x1, y1, z_min, nx, ny, 0.0f});
-    vertices.push_back({x1, y1, z_max, nx, ny, 0.0f});
-    vertices.push_back({x0, y0, z_max, nx, ny, 0.0f});
-    for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(base + k);
-  }
+  const float z[] = {z_min, z_max};
+  build_ground_mesh(profile, scale, z, vertices, indices);
+}
+
+std::vector<float> widening_breaks(float lo, float hi, float step, float reach, int inner) {
+  std::vector<float> outside;  // distances beyond an end: step, 3 step, 7 step, ... reach
+  for (float d = step; d < reach; d = 2.0f * d + step) outside.push_back(d);
+  outside.push_back(reach);
+  std::vector<float> breaks;
+  for (size_t i = outside.size(); i-- > 0;) breaks.push_back(lo - outside[i]);
+  for (int i = 0; i < inner; ++i)
+    breaks.push_back(lo + (hi - lo) * static_cast<float>(i) / static_cast<float>(inner));
+  breaks.push_back(hi);
+  for (float d : outside) breaks.push_back(hi + d);
+  return breaks;
+}
+
+std::vector<Vec2f> continued_profile(std::span<const Vec2f> world_profile, float step,
+                                     float reach) {
+  std::vector<Vec2f> out;
+  if (world_profile.empty()) return out;
+  const std::vector<float> xs =
+      widening_breaks(world_profile.front().x, world_profile.back().x, step, reach, 1);
+  const size_t per_side = (xs.size() - 2) / 2;
+  for (size_t i = 0; i < per_side; ++i) out.push_back({xs[i], world_profile.front().y});
+  out.insert(out.end(), world_profile.begin(), world_profile.end());
+  for (size_t i = xs.size() - per_side; i < xs.size(); ++i)
+    out.push_back({xs[i], world_profile.back().y});
+  return out;
+}
+
+void build_ocean_mesh(std::span<const float> x_breaks, std::span<const float> z_breaks, float y,
+                      float inner_x, float z_min, float z_max, std::vector<SurfaceVertex>& vertices,
+                      std::vector<uint32_t>& indices) {
+  vertices.clear();
+  indices.clear();
+  const auto nx = static_cast<uint32_t>(x_breaks.size()),
+             nz = static_cast<uint32_t>(z_breaks.size());
+  for (uint32_t j = 0; j < nz; ++j)
+    for (uint32_t i = 0; i < nx; ++i)
+      vertices.push_back({x_breaks[i], y, z_breaks[j], 0.0f, 1.0f, 0.0f, 0.0f});
+  for (uint32_t j = 0; j + 1 < nz; ++j)
+    for (uint32_t i = 0; i + 1 < nx; ++i) {
+      const float x_mid = 0.5f * (x_breaks[i] + x_breaks[i + 1]),
+                  z_mid = 0.5f * (z_breaks[j] + z_breaks[j + 1]);
+      if (x_mid >= inner_x && z_mid > z_min && z_mid < z_max) continue;  // under the wave
+      const uint32_t a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
+      for (uint32_t v : {a, c, b, b, c, d}) indices.push_back(v);
+    }
 }
 
 }  // namespace breakwave::engine::detail

@@ -1,4 +1,5 @@
-// The ground or wharf mesh: a 2D profile extruded along z.
+// The ground or wharf mesh: a 2D profile extruded along z; and the world around the wave
+// (the ground continued beyond the slab, the ocean at still water).
 #pragma once
 
 #include <cstdint>
@@ -6,6 +7,7 @@
 #include <vector>
 
 #include "breakwave/asset.hpp"
+#include "breakwave/frame_geometry.hpp"
 
 namespace breakwave::engine::detail {
 
@@ -14,11 +16,31 @@ struct GroundVertex {
   float nx, ny, nz;
 };
 
-// Four vertices and two triangles per profile segment, with the segment's own normal
-// (so a wharf's wall and deck keep a sharp edge). The normal is the profile tangent turned
-// left: up for a floor running along +x, towards -x (the water) for a wall rising at the
-// shore end. Degenerate (zero-length) segments are skipped.
+// Appends four vertices and two triangles per profile segment and z band [z_breaks[k],
+// z_breaks[k+1]], with the segment's own normal (so a wharf's wall and deck keep a sharp edge). The
+// normal is the profile tangent turned left: up for a floor running along +x, towards -x (the
+// water) for a wall rising at the shore end. Degenerate (zero-length) segments are skipped.
+void build_ground_mesh(std::span<const Vec2f> profile, float scale, std::span<const float> z_breaks,
+                       std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices);
+// The slab only: one z band [z_min, z_max], into emptied vectors.
 void build_ground_mesh(std::span<const Vec2f> profile, float scale, float z_min, float z_max,
                        std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices);
+
+// Breaks around [lo, hi] that widen by twice each step outwards until `reach` beyond
+// either end: lo - reach .. lo - step, lo, (`inner` equal pieces), hi, hi + step .. hi + reach.
+// Cells near the wave stay small, so attributes interpolated over them stay precise, and
+// a few dozen cells reach the horizon.
+std::vector<float> widening_breaks(float lo, float hi, float step, float reach, int inner);
+
+// The profile (already in world units) continued flat beyond its first point by `reach`
+// (offshore) and beyond its last (inland), in widening steps.
+std::vector<Vec2f> continued_profile(std::span<const Vec2f> world_profile, float step, float reach);
+
+// The ocean: a flat sheet at height y (normal up, no foam) over the grid of x and z
+// breaks, without the cells that lie in the wave's footprint x >= inner_x, z in
+// [z_min, z_max] (the wave's own surface covers those).
+void build_ocean_mesh(std::span<const float> x_breaks, std::span<const float> z_breaks, float y,
+                      float inner_x, float z_min, float z_max, std::vector<SurfaceVertex>& vertices,
+                      std::vector<uint32_t>& indices);
 
 }  // namespace breakwave::engine::detail

@@ -19,7 +19,7 @@
 #include "breakwave/engine/context.hpp"
 #include "breakwave/engine/renderer.hpp"
 #include "tool_options.hpp"
-#include "wave_source.hpp"
+#include "tool_session.hpp"
 
 namespace {
 
@@ -36,8 +36,8 @@ struct PlayState {
 
 // Applies one input event to the camera, the renderer's toggles and the play state.
 // (The window size is polled each frame, so resizes need no event here.)
-void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::RendererSettings& rs, PlayState& st,
-                  tools::WaveSource& wave, bool& lines_changed) {
+void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::RenderToggles& rs,
+                  PlayState& st, tools::WaveSource& wave, bool& lines_changed) {
   switch (e.type) {
     case SDL_QUIT:
       st.running = false;
@@ -45,14 +45,17 @@ void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::Rende
     case SDL_MOUSEMOTION:
       if (e.motion.state & SDL_BUTTON_LMASK) {
         camera.yaw -= 0.005f * static_cast<float>(e.motion.xrel);
-        camera.pitch = std::clamp(camera.pitch + 0.005f * static_cast<float>(e.motion.yrel), -1.4f, 1.4f);
+        camera.pitch =
+            std::clamp(camera.pitch + 0.005f * static_cast<float>(e.motion.yrel), -1.4f, 1.4f);
       } else if (e.motion.state & SDL_BUTTON_RMASK) {
-        camera.distance = std::max(0.1f, camera.distance * (1.0f + 0.01f * static_cast<float>(e.motion.yrel)));
+        camera.distance =
+            std::max(0.1f, camera.distance * (1.0f + 0.01f * static_cast<float>(e.motion.yrel)));
       } else if (e.motion.state & SDL_BUTTON_MMASK) {
         const glm::mat4 v = camera.view();
         const glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
         const float k = 0.0015f * camera.distance;
-        camera.target += k * (-static_cast<float>(e.motion.xrel) * right + static_cast<float>(e.motion.yrel) * up);
+        camera.target += k * (-static_cast<float>(e.motion.xrel) * right +
+                              static_cast<float>(e.motion.yrel) * up);
       }
       break;
     case SDL_MOUSEWHEEL:
@@ -63,37 +66,72 @@ void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::Rende
       const glm::vec3 forward(-v[0][2], 0.0f, -v[2][2]), right(v[0][0], 0.0f, v[2][0]);
       const float k = 0.05f * camera.distance;
       switch (e.key.keysym.sym) {
-        case SDLK_ESCAPE: st.running = false; break;
-        case SDLK_SPACE: st.paused = !st.paused; break;
-        case SDLK_n: st.step = true; break;
-        case SDLK_w: camera.target += k * forward; break;
-        case SDLK_s: camera.target -= k * forward; break;
-        case SDLK_a: camera.target -= k * right; break;
-        case SDLK_d: camera.target += k * right; break;
-        case SDLK_q: camera.target.y -= k; break;
-        case SDLK_e: camera.target.y += k; break;
-        case SDLK_PLUS: case SDLK_EQUALS: case SDLK_KP_PLUS:
+        case SDLK_ESCAPE:
+          st.running = false;
+          break;
+        case SDLK_SPACE:
+          st.paused = !st.paused;
+          break;
+        case SDLK_n:
+          st.step = true;
+          break;
+        case SDLK_w:
+          camera.target += k * forward;
+          break;
+        case SDLK_s:
+          camera.target -= k * forward;
+          break;
+        case SDLK_a:
+          camera.target -= k * right;
+          break;
+        case SDLK_d:
+          camera.target += k * right;
+          break;
+        case SDLK_q:
+          camera.target.y -= k;
+          break;
+        case SDLK_e:
+          camera.target.y += k;
+          break;
+        case SDLK_PLUS:
+        case SDLK_EQUALS:
+        case SDLK_KP_PLUS:
           if (wave.set_lines(std::min(wave.lines() * 2, 4096u)).ok()) lines_changed = true;
           break;
-        case SDLK_MINUS: case SDLK_KP_MINUS:
+        case SDLK_MINUS:
+        case SDLK_KP_MINUS:
           if (wave.set_lines(std::max(wave.lines() / 2, 2u)).ok()) lines_changed = true;
           break;
         case SDLK_l: {  // LOD: outline decimation tolerance off -> 2 mm -> 5 mm -> off
-          const float next = wave.decimation_tolerance() <= 0.0f ? 0.002f : wave.decimation_tolerance() < 0.004f ? 0.005f : 0.0f;
+          const float next = wave.decimation_tolerance() <= 0.0f    ? 0.002f
+                             : wave.decimation_tolerance() < 0.004f ? 0.005f
+                                                                    : 0.0f;
           (void)wave.set_lod(next, wave.thinning_distance());
           break;
         }
         case SDLK_t:  // LOD: thinning off, or on as the default picks it for the current camera
-          (void)wave.set_lod(wave.decimation_tolerance(), wave.thinning_distance() > 0.0f
-                                                              ? 0.0f
-                                                              : tools::kAutoThinningPerDistance * camera.distance);
+          (void)wave.set_lod(wave.decimation_tolerance(),
+                             wave.thinning_distance() > 0.0f
+                                 ? 0.0f
+                                 : tools::kAutoThinningPerDistance * camera.distance);
           break;
-        case SDLK_r: rs.refraction = !rs.refraction; break;
-        case SDLK_p: rs.spray = !rs.spray; break;
-        case SDLK_f: rs.wireframe = !rs.wireframe; break;
-        case SDLK_o: rs.outlines = !rs.outlines; break;
-        case SDLK_c: st.screenshot = true; break;
-        default: break;
+        case SDLK_r:
+          rs.refraction = !rs.refraction;
+          break;
+        case SDLK_p:
+          rs.spray = !rs.spray;
+          break;
+        case SDLK_f:
+          rs.wireframe = !rs.wireframe;
+          break;
+        case SDLK_o:
+          rs.outlines = !rs.outlines;
+          break;
+        case SDLK_c:
+          st.screenshot = true;
+          break;
+        default:
+          break;
       }
       break;
     }
@@ -102,38 +140,46 @@ void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::Rende
   }
 }
 
-
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Interactive viewer: orbit with the mouse, Space pauses, N steps, +/- lines, L decimation, "
-               "T thinning, R/P/F/O toggle refraction, spray, wireframe, outlines, C screenshot, Esc quits.",
-               "breakwave-play"};
+  CLI::App app{
+      "Interactive viewer: orbit with the mouse, Space pauses, N steps, +/- lines, L decimation, "
+      "T thinning, R/P/F/O toggle refraction, spray, wireframe, outlines, C screenshot, Esc quits.",
+      "breakwave-play"};
   app.set_version_flag("--version", BREAKWAVE_VERSION);
   tools::SourceOptions source_options;
+  tools::ViewOptions view_options;
   std::string size_text = "1280x720", screenshot_path;
   int max_frames = 0;
   bool no_vsync = false;
   app.add_option("--size", size_text, "initial window size WxH");
-  app.add_option("--frames", max_frames, "quit after this many frames (0: run until closed)")->check(CLI::NonNegativeNumber);
+  app.add_option("--frames", max_frames, "quit after this many frames (0: run until closed)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--screenshot", screenshot_path, "write the last frame to this PNG on exit");
   app.add_flag("--no-vsync", no_vsync, "do not wait for the display's refresh");
   tools::add_source_options(app, source_options, 4096);
+  tools::add_view_options(app, view_options);
   CLI11_PARSE(app, argc, argv);
   engine::keep_freed_memory_for_reuse();  // llvmpipe allocates per draw; see the header
 
   int width = 0, height = 0;
   if (!tools::parse_size(size_text, width, height)) {
-    std::fprintf(stderr, "breakwave-play: --size '%s' is not WxH with positive W and H\n", size_text.c_str());
+    std::fprintf(stderr, "breakwave-play: --size '%s' is not WxH with positive W and H\n",
+                 size_text.c_str());
     return 2;
   }
   if (!tools::check_source_options("breakwave-play", source_options)) return 2;
-  Result<std::unique_ptr<tools::WaveSource>> source = tools::WaveSource::open(source_options);
-  if (!source) {
-    std::fprintf(stderr, "breakwave-play: %s\n", source.status().message().c_str());
+  Result<std::unique_ptr<tools::Session>> session =
+      tools::open_session(source_options, view_options);
+  if (!session) {
+    std::fprintf(stderr, "breakwave-play: %s\n", session.status().message().c_str());
     return 1;
   }
-  tools::WaveSource& wave = *source.value();
+  tools::Session& world = *session.value();
+  tools::WaveSource& wave = *world.wave;
+  FrameGeometry& geometry = world.geometry;
+  engine::OrbitCamera camera = world.camera;
 
   engine::WindowSettings ws;
   ws.title = "breakwave-play";
@@ -154,27 +200,12 @@ int main(int argc, char** argv) {
     return 1;
   }
   engine::Renderer& renderer = *created.value();
-
-  // Frame the whole wave once, build its ground to the same z extent.
-  FrameGeometry geometry;
-  Result<tools::WholeWave> whole = tools::frame_whole_wave(wave, geometry);
-  if (!whole) {
-    std::fprintf(stderr, "breakwave-play: build: %s\n", whole.status().message().c_str());
+  if (Status st = tools::place_world(renderer, world); !st.ok()) {
+    std::fprintf(stderr, "breakwave-play: ground: %s\n", st.message().c_str());
     return 1;
   }
-  engine::OrbitCamera camera = whole->camera;
-  if (Status s = tools::resolve_auto_lod(wave, camera); !s.ok()) {
-    std::fprintf(stderr, "breakwave-play: LOD: %s\n", s.message().c_str());
-    return 1;
-  }
-  auto place_ground = [&](float z_min, float z_max) {
-    return renderer.set_ground({wave.ground_profile(), wave.world_scale(), z_min, z_max});
-  };
-  if (Status s = place_ground(whole->lo.z, whole->hi.z); !s.ok()) {
-    std::fprintf(stderr, "breakwave-play: ground: %s\n", s.message().c_str());
-    return 1;
-  }
-  std::printf("breakwave-play: %s, %s\n", wave.description().c_str(), engine::gl_description().c_str());
+  std::printf("breakwave-play: %s, %s, world scale %g\n", wave.description().c_str(),
+              engine::gl_description().c_str(), wave.world_scale());
 
   PlayState st;
   int frame = 0;
@@ -185,15 +216,13 @@ int main(int argc, char** argv) {
     const auto start = Clock::now();
     SDL_Event e;
     bool lines_changed = false;
-    while (SDL_PollEvent(&e))
-      handle_event(e, camera, renderer.settings(), st, wave, lines_changed);
-    if (lines_changed) {  // a new instance spans another z range
-      FrameGeometry probe;
-      if (Result<tools::WholeWave> w = tools::frame_whole_wave(wave, probe); w.ok() && !w->empty)
-        (void)place_ground(w->lo.z, w->hi.z);
-    }
+    while (SDL_PollEvent(&e)) handle_event(e, camera, renderer.toggles(), st, wave, lines_changed);
+    if (lines_changed && tools::reframe(world).ok() &&
+        !world.empty)  // a new instance spans another z range
+      (void)tools::place_world(renderer, world);
     const int dw = window.value()->drawable_width(), dh = window.value()->drawable_height();
-    if (dw != renderer.settings().width || dh != renderer.settings().height) (void)renderer.resize(dw, dh);
+    if (dw != renderer.settings().width || dh != renderer.settings().height)
+      (void)renderer.resize(dw, dh);
     if (!st.paused || st.step) {
       if (Status s = wave.advance(1.0 / 60.0); !s.ok()) {
         std::fprintf(stderr, "breakwave-play: advance: %s\n", s.message().c_str());
@@ -211,12 +240,14 @@ int main(int argc, char** argv) {
     const bool last = max_frames > 0 && frame + 1 >= max_frames;
     if (st.screenshot || (last && !screenshot_path.empty())) {
       engine::Image image;
-      const std::string path = last && !screenshot_path.empty()
-                                   ? screenshot_path
-                                   : "breakwave-screenshot-" + std::to_string(st.screenshot_count++) + ".png";
+      const std::string path =
+          last && !screenshot_path.empty()
+              ? screenshot_path
+              : "breakwave-screenshot-" + std::to_string(st.screenshot_count++) + ".png";
       Status s = renderer.read_pixels(image);
       if (s.ok()) s = engine::write_png(image, path);
-      std::printf("breakwave-play: screenshot %s: %s\n", path.c_str(), s.ok() ? "written" : s.message().c_str());
+      std::printf("breakwave-play: screenshot %s: %s\n", path.c_str(),
+                  s.ok() ? "written" : s.message().c_str());
       if (!s.ok() && last) return 1;
       st.screenshot = false;
     }
@@ -227,10 +258,13 @@ int main(int argc, char** argv) {
     ++frames_since_title;
     if (Clock::now() - last_title > std::chrono::milliseconds(500)) {
       char title[256];
-      std::snprintf(title, sizeof title, "breakwave-play | %.1f fps (%.1f ms) | %u lines | %zu tris | %zu sprites | lod %.3g m, %.3g m%s",
-                    1000.0 * frames_since_title / frame_ms_sum, frame_ms_sum / frames_since_title, wave.lines(),
-                    geometry.indices.size() / 3, geometry.sprites.size(), wave.decimation_tolerance(),
-                    wave.thinning_distance(), st.paused ? " | paused" : "");
+      std::snprintf(title, sizeof title,
+                    "breakwave-play | %.1f fps (%.1f ms) | %u lines | %zu tris | %zu sprites | lod "
+                    "%.3g m, %.3g m%s",
+                    1000.0 * frames_since_title / frame_ms_sum, frame_ms_sum / frames_since_title,
+                    wave.lines(), geometry.indices.size() / 3, geometry.sprites.size(),
+                    wave.decimation_tolerance(), wave.thinning_distance(),
+                    st.paused ? " | paused" : "");
       window.value()->set_title(title);
       last_title = Clock::now();
       frames_since_title = 0;

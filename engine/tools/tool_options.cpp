@@ -9,14 +9,18 @@ void add_source_options(CLI::App& app, SourceOptions& o, int max_lines) {
   o.decimation_tolerance = kDefaultDecimation;
   o.thinning_distance = kAutoThinning;
   app.add_option("asset", o.asset_path, "wave asset (.bwave)");
-  app.add_flag("--synthetic", o.synthetic, "play the engine's small procedural asset instead of a file");
+  app.add_flag("--synthetic", o.synthetic,
+               "play the engine's small procedural asset instead of a file");
   CLI::Option* decimate =
-      app.add_option("--decimate", o.decimation_tolerance, "LOD: outline decimation tolerance [m], 0 = off (default 0.002)")
+      app.add_option("--decimate", o.decimation_tolerance,
+                     "LOD: outline decimation tolerance [m], 0 = off (default 0.002)")
           ->check(CLI::NonNegativeNumber);
-  CLI::Option* thin = app.add_option("--thin-distance", o.thinning_distance,
-                                     "LOD: beyond this distance [m] use every 2nd line, beyond twice it every 4th...; "
-                                     "0 = off (default: 1.25 x the opening camera distance)")
-                          ->check(CLI::NonNegativeNumber);
+  CLI::Option* thin =
+      app.add_option(
+             "--thin-distance", o.thinning_distance,
+             "LOD: beyond this distance [m] use every 2nd line, beyond twice it every 4th...; "
+             "0 = off (default: 1.25 x the opening camera distance)")
+          ->check(CLI::NonNegativeNumber);
   app.add_flag_callback(
          "--full-quality", [&o] { o.decimation_tolerance = o.thinning_distance = 0.0f; },
          "no LOD: every line, every outline vertex (--decimate 0 --thin-distance 0)")
@@ -24,7 +28,9 @@ void add_source_options(CLI::App& app, SourceOptions& o, int max_lines) {
       ->excludes(thin);
   app.add_option("--lines", o.lines, "parallel 2D lines along z")->check(CLI::Range(1, max_lines));
   app.add_option("--seed", o.seed, "instance seed");
-  app.add_option("--scale", o.world_scale, "world scale lambda (Froude)")->check(CLI::PositiveNumber);
+  app.add_option("--scale", o.world_scale,
+                 "world scale lambda (Froude; default: game scale, the asset's wave 1.5 m high)")
+      ->check(CLI::PositiveNumber);
 }
 
 bool check_source_options(const char* tool, const SourceOptions& o) {
@@ -40,26 +46,11 @@ bool parse_size(const std::string& text, int& w, int& h) {
     size_t used_w = 0, used_h = 0;
     w = std::stoi(text.substr(0, x), &used_w);
     h = std::stoi(text.substr(x + 1), &used_h);
-    return used_w == x && used_h == text.size() - x - 1 && w > 0 && h > 0 && w <= 16384 && h <= 16384;
+    return used_w == x && used_h == text.size() - x - 1 && w > 0 && h > 0 && w <= 16384 &&
+           h <= 16384;
   } catch (const std::exception&) {
     return false;
   }
-}
-
-Result<WholeWave> frame_whole_wave(WaveSource& wave, FrameGeometry& scratch) {
-  View all;
-  all.cull = false;  // every line, so the box holds the whole wave and not just one view of it
-  if (Status s = wave.build(all, scratch); !s.ok()) return s;
-  WholeWave whole;
-  whole.empty = !engine::geometry_bounds(scratch, whole.lo, whole.hi);
-  whole.camera = engine::frame_bounds(whole.lo, whole.hi);
-  whole.camera.distance *= 0.7f;  // closer than the bounding sphere: the wave fills the view
-  return whole;
-}
-
-Status resolve_auto_lod(WaveSource& wave, const engine::OrbitCamera& opening) {
-  if (wave.thinning_distance() >= 0.0f) return Status::Ok();  // given (or off)
-  return wave.set_lod(wave.decimation_tolerance(), kAutoThinningPerDistance * opening.distance);
 }
 
 }  // namespace breakwave::tools

@@ -1,16 +1,10 @@
-// Pieces breakwave-play and breakwave-bench share: the wave-source options, the WxH size
-// argument, and the opening view of the whole wave.
+// Options breakwave-play and breakwave-bench share: the wave source and the WxH size.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
 
-#include <glm/glm.hpp>
-
-#include "breakwave/engine/camera.hpp"
-#include "breakwave/frame_geometry.hpp"
-#include "breakwave/status.hpp"
 #include "wave_source.hpp"
 
 namespace breakwave::tools {
@@ -22,9 +16,9 @@ namespace breakwave::tools {
 // camera distances (where 256 lines lie under 2 px apart). Together about 0.42x the
 // triangles and 0.7x the CPU time of a frame, surface error RMS 1.4 mm (max 56 mm, a far
 // line's lip). --full-quality turns both off.
-constexpr float kDefaultDecimation = 0.002f;      // [m] asset units
+constexpr float kDefaultDecimation = 0.002f;       // [m] asset units
 constexpr float kAutoThinningPerDistance = 1.25f;  // thinning distance / opening camera distance
-constexpr float kAutoThinning = -1.0f;            // SourceOptions::thinning_distance: resolve later
+constexpr float kAutoThinning = -1.0f;  // SourceOptions::thinning_distance: resolve later
 
 // Registers ASSET, --synthetic, --decimate, --thin-distance, --full-quality, --lines
 // (1..max_lines), --seed, --scale, and sets the default LOD above in `options`.
@@ -36,20 +30,5 @@ bool check_source_options(const char* tool, const SourceOptions& options);
 
 // "WxH" with 0 < W, H <= 16384 and nothing else in the text.
 bool parse_size(const std::string& text, int& w, int& h);
-
-// The whole wave as the tools open on it: every line built once without culling, its
-// bounding box (the ground spans lo.z..hi.z) and the orbit camera framing it.
-struct WholeWave {
-  glm::vec3 lo{0.0f}, hi{1.0f};  // the unit box when the frame has no surface
-  bool empty = true;             // no surface vertex in the first frame
-  engine::OrbitCamera camera;
-};
-
-// Builds into `scratch` (reused by the caller afterwards) with culling off.
-Result<WholeWave> frame_whole_wave(WaveSource& wave, FrameGeometry& scratch);
-
-// When the thinning distance was left automatic, sets it from the opening camera
-// (kAutoThinningPerDistance x its distance) and rebuilds the instance; time restarts.
-Status resolve_auto_lod(WaveSource& wave, const engine::OrbitCamera& opening);
 
 }  // namespace breakwave::tools

@@ -15,11 +15,13 @@ Result<std::unique_ptr<WaveSource>> WaveSource::open(const SourceOptions& option
                         : Asset::load_file(options.asset_path);
   if (!asset) return asset.status();
   s->asset_ = asset.value();
-  const std::span<const Vec2f> ground = s->asset_->ground_profile();
-  s->ground_.assign(ground.begin(), ground.end());
-  s->description_ = (options.synthetic ? std::string("synthetic asset") : options.asset_path) + " (" +
-                    s->asset_->metadata().scene_name + ", " + std::to_string(s->asset_->frame_count()) +
-                    " frames)";
+  if (!(s->options_.world_scale > 0.0f)) {
+    const double h = s->asset_->metadata().wave_height;
+    s->options_.world_scale = h > 0.0 ? static_cast<float>(kGameWaveHeight / h) : 1.0f;
+  }
+  s->description_ = (options.synthetic ? std::string("synthetic asset") : options.asset_path) +
+                    " (" + s->asset_->metadata().scene_name + ", " +
+                    std::to_string(s->asset_->frame_count()) + " frames)";
   if (Status st = s->set_lines(options.lines); !st.ok()) return st;
   return s;
 }
@@ -30,7 +32,8 @@ Status WaveSource::set_lines(uint32_t lines) {
   settings.lines = lines;
   settings.world_scale = options_.world_scale;
   settings.lod.decimation_tolerance = options_.decimation_tolerance;
-  settings.lod.thinning_distance = std::max(options_.thinning_distance, 0.0f);  // < 0: not resolved yet
+  settings.lod.thinning_distance =
+      std::max(options_.thinning_distance, 0.0f);  // < 0: not resolved yet
   Result<WaveInstancePtr> instance = WaveInstance::create(asset_, settings);
   if (!instance) return instance.status();
   instance_ = std::move(instance.value());

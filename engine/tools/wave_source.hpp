@@ -19,13 +19,17 @@ struct SourceOptions {
   bool synthetic = false;
   uint32_t lines = 256;
   uint64_t seed = 1;
-  float world_scale = 1.0f;
+  float world_scale = 0.0f;  // lambda; 0 = game scale: the breaker kGameWaveHeight high
   // Runtime LOD knobs (LodSettings); 0 = off. The tools' defaults (tool_options.hpp) are
   // on; a negative thinning distance means "not chosen yet" and builds without thinning
   // until resolve_auto_lod() sets it from the opening view.
   float decimation_tolerance = 0.0f;
   float thinning_distance = 0.0f;
 };
+
+// The default world scale makes the asset's wave this high [m]: a game-scale breaker
+// (the default beach's 0.126 m wave x 11.9).
+inline constexpr float kGameWaveHeight = 1.5f;
 
 class WaveSource {
  public:
@@ -42,7 +46,7 @@ class WaveSource {
   float decimation_tolerance() const { return options_.decimation_tolerance; }
   float thinning_distance() const { return options_.thinning_distance; }
 
-  const std::vector<Vec2f>& ground_profile() const { return ground_; }
+  const Asset& asset() const { return *asset_; }
   float world_scale() const { return options_.world_scale; }
   const std::string& description() const { return description_; }
 
@@ -51,7 +55,6 @@ class WaveSource {
   SourceOptions options_;
   std::shared_ptr<const Asset> asset_;
   WaveInstancePtr instance_;
-  std::vector<Vec2f> ground_;
   std::string description_;
 };
 

@@ -1,13 +1,13 @@
 # Engine image tests: headless EGL (Mesa llvmpipe here), fixed frames compared with golden
 # PNGs in golden/. On a mismatch the new image and a diff land in this build folder.
 if(TARGET breakwave_engine)
-  breakwave_test(engine_image_test SOURCES image_test.cpp runtime_image_test.cpp gpu_buffer_test.cpp render_fixture.cpp
+  breakwave_test(engine_image_test SOURCES image_test.cpp runtime_image_test.cpp hero_view_test.cpp gpu_buffer_test.cpp render_fixture.cpp
                  LIBS breakwave::engine LABELS image TIMEOUT 300)
   target_compile_definitions(engine_image_test PRIVATE
     BREAKWAVE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     BREAKWAVE_IMAGE_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_include_directories(engine_image_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
-  breakwave_test(engine_unit_test SOURCES image_compare_test.cpp ground_mesh_test.cpp camera_test.cpp
+  breakwave_test(engine_unit_test SOURCES image_compare_test.cpp ground_mesh_test.cpp camera_test.cpp hero_views_test.cpp
                  LIBS breakwave::engine LABELS unit)
   target_include_directories(engine_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 endif()
@@ -47,6 +47,26 @@ if(TARGET breakwave-bench)
   add_test(NAME engine.bench.full_quality_conflict COMMAND ${CMAKE_COMMAND}
     "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--full-quality;--decimate;0.001" "-DEXPECT=excludes"
     -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+  # The runtime's bit-identity: the hash of the surfaces built for 30 frames of the synthetic
+  # asset (16 lines, scale 1, default LOD) is the same in two runs and the committed value.
+  # How to update it when the surface is meant to change: tests/engine/hash_twice.cmake.
+  add_test(NAME engine.bench.surface_hash COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--no-render;--frames;30;--warmup;0;--lines;16;--scale;1;--hash"
+    -DEXPECT_HASH=6d2456e7fa7e3c97
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/hash_twice.cmake)
+  # The hero views and the start time: each preset renders, a bad name is refused.
+  add_test(NAME engine.bench.hero_views COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--frames;2;--warmup;0;--lines;32;--size;160x90;--camera;crest;--time;overturn;--pass-times"
+    "-DEXPECT=camera crest, start time [0-9.]+ s;gpu ocean;gpu spray"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+  add_test(NAME engine.bench.bad_camera COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--camera;sideways" "-DEXPECT=is not one of overview"
+    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+  add_test(NAME engine.bench.bad_time COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--time;soon" "-DEXPECT=--time 'soon'"
+    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+  set_tests_properties(engine.bench.surface_hash engine.bench.hero_views engine.bench.bad_camera engine.bench.bad_time
+    PROPERTIES LABELS integration TIMEOUT 120)
   set_tests_properties(engine.bench.synthetic engine.bench.no_render engine.play.offscreen engine.bench.default_lod
     engine.bench.full_quality engine.bench.given_lod engine.bench.full_quality_conflict
     PROPERTIES LABELS integration TIMEOUT 120)

@@ -30,10 +30,9 @@ TEST(EngineImage, SyntheticBeachMatchesGolden) {
 }
 
 TEST(EngineImage, LeanPathMatchesGolden) {
-  RendererSettings settings = test_settings();
-  settings.refraction = false;
-  RenderFixture f(settings);
+  RenderFixture f(test_settings());
   ASSERT_TRUE(f.error.empty()) << f.error;
+  f.renderer->toggles().refraction = false;
   Image image;
   ASSERT_TRUE(f.render(0.8, image).ok());
   EXPECT_EQ(check_golden(image, "synthetic_beach_lean", kThreshold, kAllowedFraction), "");
@@ -69,7 +68,7 @@ TEST(EngineImage, SprayDrawsOverTheCrest) {
   ASSERT_TRUE(with.error.empty()) << with.error;
   Image a, b;
   ASSERT_TRUE(with.render(0.8, a).ok());
-  with.renderer->settings().spray = false;
+  with.renderer->toggles().spray = false;
   ASSERT_TRUE(with.render(0.8, b).ok());
   int brighter = 0, darker = 0;
   for (size_t p = 0; p < a.rgba.size(); p += 4) {

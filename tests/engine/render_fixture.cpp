@@ -30,7 +30,11 @@ RenderFixture::RenderFixture(const RendererSettings& settings) {
   wave.samples = 96;
   wave.sprites = 300;
   const std::vector<Vec2f> profile = synthetic_ground_profile(wave);
-  if (Status s = renderer->set_ground({profile, 1.0f, wave.z_min - 0.5f, wave.z_max + 0.5f}); !s.ok()) {
+  GroundDesc ground{profile, 1.0f, wave.z_min, wave.z_max};
+  ground.surroundings = true;  // the synthetic surface is y = 0 at rest
+  ground.ocean_inner_x = wave.x_min;
+  ground.wave_height = wave.height;
+  if (Status s = renderer->set_ground(ground); !s.ok()) {
     error = s.message();
     return;
   }
@@ -51,7 +55,8 @@ Status RenderFixture::render(double t, Image& out) {
 }
 
 bool RenderFixture::project(const glm::vec3& world, int& column, int& row) const {
-  const glm::vec4 clip = camera.projection(float(kWidth) / float(kHeight)) * camera.view() * glm::vec4(world, 1.0f);
+  const glm::vec4 clip =
+      camera.projection(float(kWidth) / float(kHeight)) * camera.view() * glm::vec4(world, 1.0f);
   if (clip.w <= 0.0f) return false;
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
   column = static_cast<int>((ndc.x * 0.5f + 0.5f) * kWidth);
@@ -59,7 +64,8 @@ bool RenderFixture::project(const glm::vec3& world, int& column, int& row) const
   return column >= 0 && column < kWidth && row >= 0 && row < kHeight;
 }
 
-std::string check_golden(const Image& image, const std::string& name, int threshold, double allowed_fraction) {
+std::string check_golden(const Image& image, const std::string& name, int threshold,
+                         double allowed_fraction) {
   const std::string golden_path = std::string(BREAKWAVE_GOLDEN_DIR) + "/" + name + ".png";
   const std::string new_path = std::string(BREAKWAVE_IMAGE_OUTPUT_DIR) + "/" + name + ".new.png";
   const std::string diff_path = std::string(BREAKWAVE_IMAGE_OUTPUT_DIR) + "/" + name + ".diff.png";

@@ -1,25 +1,29 @@
-// Renderer: draws a FrameGeometry (water surface, spray) over a ground mesh and a sky.
-// Note: sun_direction/sun_color are read at create() (the sky is baked then).
+// Renderer: draws a FrameGeometry (water surface, spray) over a ground mesh, an ocean and a
+// sky.
 //
 // Per frame: upload() copies the geometry into GPU buffers that are reused (they grow
-// only when a frame is larger than any before); draw() renders, one draw call per kind:
-//   1. the ground into an offscreen scene target (colour + depth);
+// only when a frame is larger than any before); draw() renders the passes, one file each
+// (engine/src/*_pass.cpp), one draw call per kind:
+//   1. ground: the asset's profile, into an offscreen scene target (colour + depth), and
+//      with GroundDesc::surroundings the beach continued beyond the slab to the horizon;
 //   2. that target is copied so the water can read it (screen-space refraction and the
 //      thickness of water for absorption);
-//   3. the water surface, with reflection from a procedural sky cube map made at
-//      create(), Schlick Fresnel, Beer-Lambert absorption, a sun glint and foam;
-//   4. the sky background (the cube map's procedural sky, per pixel), only where nothing
-//      else was drawn;
-//   5. spray as soft point sprites, alpha-blended, sized by distance.
+//   3. water: the surface, with reflection from a procedural sky cube map made at
+//      create(), Schlick Fresnel, Beer-Lambert absorption (depth colour), light through the
+//      thin lip, a sun glint and procedural foam (shaders/foam.glsl);
+//   4. ocean: with surroundings, a still-water sheet around the wave to the horizon, shaded
+//      by the same water program;
+//   5. sky: the cube map's procedural sky, per pixel, only where nothing else was drawn;
+//   6. spray: soft point sprites (Gaussian falloff), alpha-blended, sized by distance.
 // The result stays in the renderer's framebuffer: read_pixels() or present().
 // A GL 3.3+ core context must be current on the calling thread for every call.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <memory>
 #include <span>
-
-#include <glm/glm.hpp>
 
 #include "breakwave/asset.hpp"
 #include "breakwave/engine/camera.hpp"
@@ -29,29 +33,47 @@
 
 namespace breakwave::engine {
 
+// What is fixed at create(): the sky cube map and the programs are made from it. Read it
+// back with Renderer::settings(); width and height follow resize().
 struct RendererSettings {
   int width = 1280;
   int height = 720;
-  int environment_size = 64;                     // texels per cube-map face
-  glm::vec3 sun_direction{0.35f, 0.55f, -0.76f}; // towards the sun; normalised at use
+  int environment_size = 64;                      // texels per cube-map face
+  glm::vec3 sun_direction{0.35f, 0.55f, -0.76f};  // towards the sun; normalised at use
   glm::vec3 sun_color{1.0f, 0.95f, 0.85f};
-  glm::vec3 ground_color{0.76f, 0.68f, 0.52f};   // sand
-  glm::vec3 water_absorption{2.2f, 0.6f, 0.35f}; // [1/m] per channel (red dies first)
-  glm::vec3 water_scatter_color{0.02f, 0.18f, 0.24f};
+  glm::vec3 ground_color{0.76f, 0.68f, 0.52f};         // sand
+  glm::vec3 water_absorption{2.2f, 0.6f, 0.35f};       // [1/m] per channel (red dies first)
+  glm::vec3 water_scatter_color{0.02f, 0.18f, 0.24f};  // deep water
+  glm::vec3 water_shallow_color{0.10f, 0.42f, 0.40f};  // thin water: shallows, the lit lip
   float refraction_scale = 0.06f;
   float glint_power = 600.0f;
-  float max_point_size = 48.0f;                  // [px]
-  bool refraction = true;   // false: the lean path, no scene copy, no texture reads (sky per pixel)
+  float max_point_size = 48.0f;  // [px]
+};
+
+// What may change between frames (the player's keys): Renderer::toggles().
+struct RenderToggles {
+  bool refraction = true;  // false: the lean path, no scene copy, no texture reads (sky per pixel)
   bool spray = true;
   bool wireframe = false;   // the water drawn as lines only
   bool outlines = false;    // mesh edges over the shaded water
+  bool pass_times = false;  // time each pass (GL timer queries; finish() collects them)
 };
 
-// The ground: the asset's 2D profile (x, y) extruded along z over [z_min, z_max].
+// The ground: the asset's 2D profile (x, y) extruded along z over [z_min, z_max]; with
+// `surroundings`, the world around the wave as well: the ground continued flat beyond the
+// profile's ends (offshore and inland) and along z on both sides, and an ocean at the
+// still-water level that covers everything but the wave's footprint (x >= ocean_inner_x,
+// z in [z_min, z_max]), both out to `reach` (past the camera's far plane: the sea meets
+// the sky at the horizon).
 struct GroundDesc {
   std::span<const Vec2f> profile;
   float world_scale = 1.0f;  // profile lengths x lambda
   float z_min = 0.0f, z_max = 1.0f;
+  bool surroundings = false;
+  float still_water_y = 0.0f;  // [m] world: the ocean's height (drawn a hair below it)
+  float ocean_inner_x = 0.0f;  // [m] world: the wave's offshore edge
+  float wave_height = 1.0f;    // [m] world: scales the crest cue of the lip's scattering
+  float reach = 1.0e5f;        // [m] world
 };
 
 // What the last upload()/draw() cost [ms] and drew.
@@ -59,9 +81,20 @@ struct RenderTimings {
   double upload_ms = 0;  // CPU time to copy the frame into GPU buffers
   double draw_ms = 0;    // CPU time to issue the passes
   double finish_ms = 0;  // glFinish after draw(): the GPU (or llvmpipe) catching up
+  // With RenderToggles::pass_times, per pass (RenderPass order; 0 for a pass that did not
+  // run): the GPU time from a GL timer query, collected by finish(), and the wall time of
+  // the pass between two glFinish calls (what a software rasterizer's pass costs; the
+  // finishes serialise the frame, so time the whole frame without pass_times).
+  std::array<double, 6> pass_gpu_ms{};
+  std::array<double, 6> pass_wall_ms{};
   uint32_t triangles = 0;
   uint32_t sprites = 0;
 };
+
+// The passes, in the order draw() runs them; names for reports.
+enum class RenderPass : uint8_t { ground, scene_copy, water, ocean, sky, spray };
+inline constexpr std::array<const char*, 6> kRenderPassNames = {"ground", "scene copy", "water",
+                                                                "ocean",  "sky",        "spray"};
 
 class Renderer {
  public:
@@ -73,8 +106,9 @@ class Renderer {
   Status set_ground(const GroundDesc& ground);
   // Resizes the offscreen targets (a window resize). Sizes must be >= 1.
   Status resize(int width, int height);
-  RendererSettings& settings() { return settings_; }
   const RendererSettings& settings() const { return settings_; }
+  RenderToggles& toggles() { return toggles_; }
+  const RenderToggles& toggles() const { return toggles_; }
 
   void upload(const FrameGeometry& geometry);
   // The same, drawing the surface nearest-first as seen from `eye`: when the mesh's last
@@ -100,6 +134,7 @@ class Renderer {
   struct Impl;
   std::unique_ptr<Impl> impl_;
   RendererSettings settings_;
+  RenderToggles toggles_;
   RenderTimings timings_;
 };
 

@@ -1,0 +1,158 @@
+// Pass 3: the wave's water surface.
+#include "water_pass.hpp"
+
+#include <cstddef>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "shader_program.hpp"
+
+namespace breakwave::engine::detail {
+
+WaterPass::~WaterPass() {
+  for (GLuint p : {water_.id, lean_.id, flat_.id, flat_lean_.id, line_program_})
+    if (p) glDeleteProgram(p);
+}
+
+Status WaterPass::create(const RendererSettings& s) {
+  // The four variants of water.frag.glsl: refracting or lean, wave or flat ocean.
+  for (bool lean : {false, true})
+    for (bool flat : {false, true}) {
+      Result<GLuint> built = build_program(
+          {"water.vert.glsl"}, {"version330.glsl", lean ? "water_lean.glsl" : "none.glsl",
+                                flat ? "water_flat.glsl" : "none.glsl", "sky_common.glsl",
+                                "foam.glsl", "water.frag.glsl"});
+      if (!built) return built.status();
+      (flat ? (lean ? flat_lean_ : flat_) : (lean ? lean_ : water_)).id = built.value();
+    }
+  Result<GLuint> line = build_program({"water.vert.glsl"}, {"line.frag.glsl"});
+  if (!line) return line.status();
+  line_program_ = line.value();
+  line_view_proj_ = glGetUniformLocation(line_program_, "u_view_proj");
+  line_color_ = glGetUniformLocation(line_program_, "u_color");
+
+  const glm::vec3 sun = glm::normalize(s.sun_direction);
+  for (Program* program :
+       {&water_, &lean_, &flat_, &flat_lean_}) {  // lean ones lack the textures (-1)
+    Program& p = *program;
+    auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
+    p.view_proj = loc("u_view_proj");
+    p.view = loc("u_view");
+    p.eye = loc("u_eye");
+    p.inv_viewport = loc("u_inv_viewport");
+    p.depth_params = loc("u_depth_params");
+    p.crest = loc("u_crest");
+    p.foam_scale = loc("u_foam_scale");
+    glUseProgram(p.id);  // what is fixed at create
+    glUniform3fv(loc("u_sun_dir"), 1, glm::value_ptr(sun));
+    glUniform3fv(loc("u_sun_color"), 1, glm::value_ptr(s.sun_color));
+    glUniform3fv(loc("u_absorption"), 1, glm::value_ptr(s.water_absorption));
+    glUniform3fv(loc("u_scatter_color"), 1, glm::value_ptr(s.water_scatter_color));
+    glUniform3fv(loc("u_shallow_color"), 1, glm::value_ptr(s.water_shallow_color));
+    glUniform1f(loc("u_refraction_scale"), s.refraction_scale);
+    glUniform1f(loc("u_glint_power"), s.glint_power);
+    glUniform1i(loc("u_sky"), 0);
+    glUniform1i(loc("u_scene_color"), 1);
+    glUniform1i(loc("u_scene_depth"), 2);
+  }
+  glUseProgram(0);
+
+  // The water reads FrameGeometry's SurfaceVertex as is (28 bytes), so uploads are copies.
+  mesh_.create();
+  bind_surface_vertex_layout();
+  glBindVertexArray(0);
+  return Status::Ok();
+}
+
+void bind_surface_vertex_layout() {
+  constexpr auto kStride = static_cast<GLsizei>(sizeof(SurfaceVertex));
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride,
+                        reinterpret_cast<void*>(offsetof(SurfaceVertex, px)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
+                        reinterpret_cast<void*>(offsetof(SurfaceVertex, nx)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, kStride,
+                        reinterpret_cast<void*>(offsetof(SurfaceVertex, foam)));
+}
+
+void WaterPass::set_world(float still_water_y, float wave_height) {
+  still_water_y_ = still_water_y;
+  wave_height_ = wave_height > 0.0f ? wave_height : 1.0f;
+}
+
+void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
+  const std::vector<uint32_t>& idx = geometry.indices;
+  const std::vector<SurfaceVertex>& vtx = geometry.vertices;
+  bool reverse = false;
+  if (eye && idx.size() >= 6) {
+    auto distance2 = [&](uint32_t i) {
+      if (i >= vtx.size()) return 0.0f;  // a bad index: keep the order, draw as given
+      const glm::vec3 d = glm::vec3(vtx[i].px, vtx[i].py, vtx[i].pz) - *eye;
+      return glm::dot(d, d);
+    };
+    reverse = distance2(idx.back()) < distance2(idx.front());
+  }
+  const uint32_t* indices = idx.data();
+  if (reverse) {
+    reversed_.resize(idx.size());
+    const size_t triangles = idx.size() / 3;
+    for (size_t t = 0; t < triangles; ++t)  // whole triangles, so the winding is kept
+      for (size_t c = 0; c < 3; ++c) reversed_[t * 3 + c] = idx[(triangles - 1 - t) * 3 + c];
+    indices = reversed_.data();
+  }
+  mesh_.upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex), indices,
+               static_cast<uint32_t>(idx.size() / 3 * 3));
+}
+
+void WaterPass::use(const FrameContext& frame, const RenderToggles& toggles,
+                    const WaterInputs& inputs, bool flat) const {
+  const Program& p =
+      flat ? (toggles.refraction ? flat_ : flat_lean_) : (toggles.refraction ? water_ : lean_);
+  glUseProgram(p.id);
+  glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, glm::value_ptr(frame.view_proj));
+  glUniformMatrix4fv(p.view, 1, GL_FALSE, glm::value_ptr(frame.view));
+  glUniform3fv(p.eye, 1, glm::value_ptr(frame.eye));
+  glUniform2f(p.inv_viewport, 1.0f / static_cast<float>(frame.width),
+              1.0f / static_cast<float>(frame.height));
+  glUniform2f(p.depth_params, frame.near_plane, frame.far_plane);
+  glUniform2f(p.crest, still_water_y_, 1.0f / wave_height_);
+  glUniform1f(p.foam_scale, 5.0f / wave_height_);  // foam cells a fifth of the wave height
+  if (toggles.refraction) {
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, inputs.sky_cube);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, inputs.behind_color);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, inputs.behind_depth);
+    glActiveTexture(GL_TEXTURE0);
+  }
+}
+
+void WaterPass::draw_lines(const FrameContext& frame, float r, float g, float b) const {
+  glUseProgram(line_program_);
+  glUniformMatrix4fv(line_view_proj_, 1, GL_FALSE, glm::value_ptr(frame.view_proj));
+  glUniform4f(line_color_, r, g, b, 1.0f);
+  glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+  mesh_.draw();
+  glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+}
+
+void WaterPass::draw(const FrameContext& frame, const RenderToggles& toggles,
+                     const WaterInputs& inputs) const {
+  if (mesh_.index_count() == 0) return;
+  if (toggles.wireframe) {
+    draw_lines(frame, 0.1f, 0.35f, 0.5f);
+    return;
+  }
+  use(frame, toggles, inputs, false);
+  mesh_.draw();
+  if (toggles.outlines) {
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(-1.0f, -1.0f);  // lines win the depth test against their own faces
+    draw_lines(frame, 0.05f, 0.1f, 0.15f);
+    glDisable(GL_POLYGON_OFFSET_LINE);
+  }
+}
+
+}  // namespace breakwave::engine::detail

@@ -1,0 +1,53 @@
+// The wave landmarks the hero views stand on.
+#include "breakwave/engine/hero_views.hpp"
+
+#include <gtest/gtest.h>
+
+#include "breakwave/engine/synthetic_wave.hpp"
+
+namespace breakwave::engine {
+namespace {
+
+std::shared_ptr<const Asset> asset_with(const std::string& bake_settings) {
+  AssetData data = synthetic_asset(SyntheticWave{});
+  data.meta.bake_settings = bake_settings;
+  return Asset::from_data(std::move(data)).value();
+}
+
+TEST(HeroViews, StillWaterFromTheFluidBoxes) {
+  const auto a = asset_with(
+      "[tank]\nwidth = 3\n# y = [9, 9] in a comment\n[[fluid]]\nx = [0, 3]\ny = [0.0, 0.3]\n"
+      "[[fluid]]\nx = [1, 2]\ny = [0.0, 0.25]  # lower box\n[wavemaker]\ny = [0, 7]\n");
+  EXPECT_FLOAT_EQ(still_water_level(*a), 0.3f);
+}
+
+TEST(HeroViews, StillWaterWithoutSettingsIsTheMeanOffshoreHeight) {
+  // The synthetic surface rests at y = 0 and rises 0.15 m at its crests.
+  const auto a = asset_with("");
+  EXPECT_NEAR(still_water_level(*a), 0.0f, 0.02f);
+}
+
+TEST(HeroViews, PresetsLookAtTheWave) {
+  WaveLandmarks w;
+  w.lo = {0, -1, 0};
+  w.hi = {30, 2, 60};
+  w.still_water_y = 0;
+  w.break_x = 25;
+  w.shore_x = 28;
+  w.wave_height = 1.5f;
+  for (const char* name : {"overview", "shore", "crest", "profile"}) {
+    const std::optional<HeroView> view = parse_hero_view(name);
+    ASSERT_TRUE(view) << name;
+    const OrbitCamera c = hero_camera(*view, w);
+    EXPECT_GT(c.eye().y, w.still_water_y) << name << ": the eye is above the water";
+    EXPECT_GT(c.far_plane, 10.0f * c.distance) << name;
+  }
+  EXPECT_FALSE(parse_hero_view("sideways"));
+  // The shore view stands shoreward of the break and looks offshore.
+  const OrbitCamera shore = hero_camera(HeroView::shore, w);
+  EXPECT_GT(shore.eye().x, w.break_x);
+  EXPECT_LT(shore.target.x, w.break_x);
+}
+
+}  // namespace
+}  // namespace breakwave::engine
