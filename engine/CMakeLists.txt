@@ -35,6 +35,10 @@ add_executable(breakwave-bench tools/bench_main.cpp)
 target_link_libraries(breakwave-bench PRIVATE breakwave_tool_support CLI11::CLI11)
 breakwave_warnings(breakwave-bench)
 
+add_executable(breakwave-contact-sheet tools/contact_sheet_main.cpp)
+target_link_libraries(breakwave-contact-sheet PRIVATE breakwave::engine CLI11::CLI11)
+breakwave_warnings(breakwave-contact-sheet)
+
 # The embedding example, built here too so it cannot rot (CI also builds it against the
 # installed package).
 add_subdirectory(examples)

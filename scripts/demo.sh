@@ -13,6 +13,8 @@ export GOMP_SPINCOUNT=${GOMP_SPINCOUNT:-10000}
 mkdir -p out
 ./build/bake/breakwave-bake bake data/scenes/beach.toml -o out/beach.bwave
 ./build/bake/breakwave-bake info out/beach.bwave
+# Game scale (the breaker 1.5 m high) by default; the picture is the crest view at the
+# moment the crest overturns most (the first measured frame), the timings that view's.
 ./build/engine/breakwave-bench out/beach.bwave --frames 300 --lines 256 --size 1280x720 \
-  --png out/beach.png --json out/bench.json
+  --camera crest --time overturn --warmup 0 --png-frame 0 --png out/beach.png --json out/bench.json
 echo "demo: wrote out/beach.bwave, out/beach.png, out/bench.json"

@@ -150,6 +150,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", BREAKWAVE_VERSION);
   tools::SourceOptions source_options;
   tools::ViewOptions view_options;
+  view_options.camera = "crest";  // open on the curl, at the moment it overturns most
+  view_options.time = "overturn";
   std::string size_text = "1280x720", screenshot_path;
   int max_frames = 0;
   bool no_vsync = false;

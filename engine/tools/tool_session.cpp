@@ -44,7 +44,8 @@ void add_view_options(CLI::App& app, ViewOptions& o) {
       ->check(CLI::PositiveNumber);
   app.add_option("--target", o.target, "camera target X,Y,Z [m] world; overrides the view's");
   app.add_option("--time", o.time,
-                 "start at this playback time [s], or 'overturn': when the crest overturns most");
+                 "start at this playback time [s], or 'overturn': when the crest overturns most")
+      ->capture_default_str();
 }
 
 Result<std::unique_ptr<Session>> open_session(const SourceOptions& source,
