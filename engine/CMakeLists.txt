@@ -24,7 +24,8 @@ target_link_libraries(breakwave_engine PUBLIC breakwave::runtime glm::glm SDL2::
 breakwave_warnings(breakwave_engine)
 
 # The tools' frame source (an asset file or the synthetic asset), shared by play and bench.
-add_library(breakwave_tool_support STATIC tools/wave_source.cpp tools/tool_options.cpp tools/coast_scene.cpp)
+add_library(breakwave_tool_support STATIC tools/wave_source.cpp tools/tool_options.cpp tools/tool_session.cpp
+                                            tools/coast_scene.cpp)
 target_link_libraries(breakwave_tool_support PUBLIC breakwave::engine CLI11::CLI11)
 breakwave_warnings(breakwave_tool_support)
 
@@ -35,6 +36,10 @@ breakwave_warnings(breakwave-play)
 add_executable(breakwave-bench tools/bench_main.cpp)
 target_link_libraries(breakwave-bench PRIVATE breakwave_tool_support CLI11::CLI11)
 breakwave_warnings(breakwave-bench)
+
+add_executable(breakwave-contact-sheet tools/contact_sheet_main.cpp)
+target_link_libraries(breakwave-contact-sheet PRIVATE breakwave::engine CLI11::CLI11)
+breakwave_warnings(breakwave-contact-sheet)
 
 # The embedding example, built here too so it cannot rot (CI also builds it against the
 # installed package).
