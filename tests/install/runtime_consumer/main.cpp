@@ -11,6 +11,8 @@ int main() {
   breakwave::AssetData data;
   data.meta.frame_interval = 1.0 / 120.0;
   data.meta.still_water_level = 0.2;
+  data.meta.domain_max = {2.0f, 0.5f};  // the flume the frames lie in
+  data.meta.loop_end = 8;               // the 8 stored frames are the loop [0, 8)
   for (int f = 0; f < 8; ++f) {
     breakwave::AssetFrame frame;
     for (int i = 0; i <= 20; ++i)  // a small swell moving along a 2 m flume
