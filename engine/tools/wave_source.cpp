@@ -36,6 +36,14 @@ Status WaveSource::set_lines(uint32_t lines) {
       std::max(options_.thinning_distance, 0.0f);  // < 0: not resolved yet
   Result<WaveInstancePtr> instance = WaveInstance::create(asset_, settings);
   if (!instance) return instance.status();
+  // The crest ends and the paddle side blend to still water, so the wave meets the engine's
+  // ocean without a step: over a tenth of the crest and a twentieth of the flume.
+  WavePlacement placement;
+  const float scale = settings.world_scale, flume = asset_->metadata().domain_max.x * scale;
+  placement.taper.crest_ends =
+      0.1f * float(lines > 1 ? lines - 1 : 1) * settings.line_spacing * scale;
+  placement.taper.offshore = 0.05f * flume;
+  if (Status st = instance.value()->set_placement(placement); !st.ok()) return st;
   instance_ = std::move(instance.value());
   options_.lines = lines;
   return Status::Ok();
@@ -46,12 +54,14 @@ Status WaveSource::set_lines(uint32_t lines) {
 namespace breakwave::tools {
 
 Status WaveSource::set_lod(float decimation_tolerance, float thinning_distance) {
-  const SourceOptions previous = options_;
+  // Between frames, without re-creating the instance (playback time goes on).
+  LodSettings lod = instance_->settings().lod;
+  lod.decimation_tolerance = decimation_tolerance;
+  lod.thinning_distance = std::max(thinning_distance, 0.0f);  // < 0: not resolved yet
+  if (Status s = instance_->set_lod(lod); !s.ok()) return s;
   options_.decimation_tolerance = decimation_tolerance;
   options_.thinning_distance = thinning_distance;
-  Status s = set_lines(options_.lines);
-  if (!s.ok()) options_ = previous;
-  return s;
+  return Status::Ok();
 }
 
 }  // namespace breakwave::tools

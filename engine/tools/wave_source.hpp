@@ -37,11 +37,12 @@ class WaveSource {
 
   Status advance(double seconds) { return instance_->advance(seconds); }
   Status build(const View& view, FrameGeometry& out) { return instance_->build(view, out); }
-  // Rebuilds the instance with another line count (quality up/down); time restarts.
+  // Rebuilds the instance with another line count (quality up/down), its edges tapered to
+  // still water; time restarts.
   Status set_lines(uint32_t lines);
   uint32_t lines() const { return options_.lines; }
-  // Rebuilds the instance with other LOD knobs (see LodSettings; thinning < 0 = none yet);
-  // time restarts.
+  // Changes the LOD knobs between frames (WaveInstance::set_lod; thinning < 0 = none yet);
+  // playback time goes on.
   Status set_lod(float decimation_tolerance, float thinning_distance);
   float decimation_tolerance() const { return options_.decimation_tolerance; }
   float thinning_distance() const { return options_.thinning_distance; }
