@@ -18,7 +18,7 @@ add_executable(create_fuzzer create_fuzzer.cpp ${BREAKWAVE_FUZZ_RUNTIME_SOURCES}
 foreach(fuzzer asset_fuzzer create_fuzzer)
   target_include_directories(${fuzzer} PRIVATE ${PROJECT_SOURCE_DIR}/runtime/include
                              ${PROJECT_SOURCE_DIR}/runtime/src)
-  target_link_libraries(${fuzzer} PRIVATE PkgConfig::ZSTD glm::glm)
+  target_link_libraries(${fuzzer} PRIVATE PkgConfig::ZSTD)
   target_compile_definitions(${fuzzer} PRIVATE BREAKWAVE_VERSION="${PROJECT_VERSION}")
   target_compile_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
   target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address,undefined)
