@@ -102,21 +102,28 @@ void print_summary(const bake::BakeReport& r, const AssetData& asset, size_t ass
       bake::mps::courant_summary(r.courant_requested, r.max_courant, r.retried_steps).c_str());
   if (r.escaped > 0) std::printf("; %zu fluid particles left the tank and were removed", r.escaped);
   std::printf("\n");
-  std::printf("wall time %.2f s: simulation %.2f s (%.3f ms/step), recording %.2f s, loop %.2f s, build %.2f s, "
-              "write %.2f s; whole bake / simulation = %.3f\n",
-              total, r.timings.simulate, per_step, r.timings.record, r.timings.loop, r.timings.build, write_seconds,
-              r.timings.simulate > 0 ? total / r.timings.simulate : 0.0);
-  std::printf("loop segment: frames %u .. %u of %zu recorded (%.0f frames, %.3f s = %.2f periods), phase error %.3f rad\n",
-              m.loop_start, m.loop_end, r.frames_recorded, frames, frames * m.frame_interval,
-              m.wavemaker_period > 0 ? frames * m.frame_interval / m.wavemaker_period : 0.0, r.loop.phase_error);
-  std::printf("seam error: max %.4f m (%.1f%% of H = %.3f m), RMS %.4f m (%.1f%%) after a %u-frame "
-              "seam blend",
-              m.seam_error_max, 100 * m.seam_error_max / h, m.wave_height, m.seam_error_rms,
-              100 * m.seam_error_rms / h, r.seam.frames);
-  std::printf(" (D(sa, sb) before it: max %.4f m, RMS %.4f m); frame-to-frame motion: RMS %.4f m, "
-              "max %.4f m\n",
-              r.loop.seam_error_max, r.loop.seam_error_rms, r.loop.frame_motion_rms,
-              r.loop.frame_motion_max);
+  std::printf(
+      "wall time %.2f s: simulation %.2f s (%.3f ms/step), recording %.2f s, loop %.2f s, build "
+      "%.2f s, "
+      "write %.2f s; whole bake / simulation = %.3f\n",
+      total, r.timings.simulate, per_step, r.timings.record, r.timings.loop, r.timings.build,
+      write_seconds, r.timings.simulate > 0 ? total / r.timings.simulate : 0.0);
+  std::printf(
+      "loop segment: frames %u .. %u of %zu recorded (%.0f frames, %.3f s = %.2f periods), phase "
+      "error %.3f rad\n",
+      m.loop_start, m.loop_end, r.frames_recorded, frames, frames * m.frame_interval,
+      m.wavemaker_period > 0 ? frames * m.frame_interval / m.wavemaker_period : 0.0,
+      r.loop.phase_error);
+  std::printf(
+      "seam error: max %.4f m (%.1f%% of H = %.3f m), RMS %.4f m (%.1f%%) after a %u-frame "
+      "seam blend",
+      m.seam_error_max, 100 * m.seam_error_max / h, m.wave_height, m.seam_error_rms,
+      100 * m.seam_error_rms / h, r.seam.frames);
+  std::printf(
+      " (D(sa, sb) before it: max %.4f m, RMS %.4f m); frame-to-frame motion: RMS %.4f m, "
+      "max %.4f m\n",
+      r.loop.seam_error_max, r.loop.seam_error_rms, r.loop.frame_motion_rms,
+      r.loop.frame_motion_max);
   if (r.overturn.overturns())
     std::printf(
         "overturning in %zu of %zu recorded frames; tallest air pocket %.3f m under a lip at x = "

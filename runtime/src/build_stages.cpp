@@ -1,5 +1,6 @@
 // The stages of a build and their dispatch: strip tiling (sec. 3.2) with the links between
-// adjacent lines' vertices, spray (sec. 4). Smoothing and normals live in smoothing.cpp and normals.cpp.
+// adjacent lines' vertices, spray (sec. 4). Smoothing and normals live in smoothing.cpp and
+// normals.cpp.
 #include <algorithm>
 #include <cmath>
 
@@ -32,7 +33,9 @@ struct NearestLinks {
   float best_a = INFINITY, best_b = INFINITY;
   uint32_t arg_a = 0, arg_b = 0;
 
-  static float d2(Vec2f p, Vec2f q) { return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y); }
+  static float d2(Vec2f p, Vec2f q) {
+    return (p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y);
+  }
   void visit(uint32_t i, uint32_t j, float d) {
     const bool na = d < best_a, nb = d < best_b;
     best_a = na ? d : best_a, arg_a = na ? j : arg_a;
@@ -49,8 +52,8 @@ struct NearestLinks {
 
 // One step of the x merge from state (i, j): the triangle it closes (to a[i + 1] when a's next
 // vertex comes first in x or b is spent, else to b[j + 1]), then the state moves on.
-inline bool merge_step(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t base_a, uint32_t base_b,
-                       uint32_t& i, uint32_t& j, uint32_t* tri) {
+inline bool merge_step(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t base_a,
+                       uint32_t base_b, uint32_t& i, uint32_t& j, uint32_t* tri) {
   const bool more_a = i + 1 < a.size(), more_b = j + 1 < b.size();
   const float xa = a[more_a ? i + 1 : i].x, xb = b[more_b ? j + 1 : j].x;
   const bool step_a = !more_b || (more_a && xa <= xb);
@@ -66,8 +69,8 @@ inline bool merge_step(std::span<const Vec2f> a, std::span<const Vec2f> b, uint3
 // cuts at every vertex and each segment is one edge of one outline; eq. (12) then has nothing
 // to choose and the tiling is the merge of the two vertex sequences by x (ties: outline a
 // first), exactly what tile_strip gives. Writes the triangles and the links in one pass.
-void tile_merge(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t base_a, uint32_t base_b,
-                uint32_t* tri, NearestLinks& links) {
+void tile_merge(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t base_a,
+                uint32_t base_b, uint32_t* tri, NearestLinks& links) {
   const uint32_t na = uint32_t(a.size()), nb = uint32_t(b.size());
   uint32_t i = 0, j = 0;
   links.visit(0, 0, NearestLinks::d2(a[0], b[0]));
@@ -84,8 +87,9 @@ void tile_merge(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t bas
 // leading run of clean vertices. Every state up to there is a cut of tile_strip's partition
 // with one-edge segments, so tile_strip on the rest (from (i, j)) gives the same tiling.
 // Writes the triangles and the edges (edges[0] = (0, 0) .. edges[k] = (i, j)); returns k.
-uint32_t tile_clean_start(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t clean_a, uint32_t clean_b,
-                          uint32_t base_a, uint32_t base_b, uint32_t*& tri, CrossEdge* edges) {
+uint32_t tile_clean_start(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t clean_a,
+                          uint32_t clean_b, uint32_t base_a, uint32_t base_b, uint32_t*& tri,
+                          CrossEdge* edges) {
   uint32_t i = 0, j = 0, k = 0;
   edges[0] = {0, 0};
   while (true) {
@@ -107,20 +111,23 @@ uint32_t tile_clean_start(std::span<const Vec2f> a, std::span<const Vec2f> b, ui
 // order (ties: a first), and every state (i, j) it passes inside both runs is a cut. The first
 // such state follows the later of a[clean_a] and b[clean_b]; the other side is then at its
 // last vertex met before it (a binary search). Both outlines must end clean.
-CrossEdge clean_end_cut(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t clean_a, uint32_t clean_b) {
+CrossEdge clean_end_cut(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t clean_a,
+                        uint32_t clean_b) {
   const float xa = a[clean_a].x, xb = b[clean_b].x;
   if (xb >= xa) {  // b[clean_b] is later: a is at its last vertex with x <= xb
-    const auto it = std::upper_bound(a.begin() + clean_a, a.end(), xb, [](float x, Vec2f p) { return x < p.x; });
+    const auto it = std::upper_bound(a.begin() + clean_a, a.end(), xb,
+                                     [](float x, Vec2f p) { return x < p.x; });
     return {uint32_t(it - a.begin()) - 1, clean_b};
   }
   // a[clean_a] is later: b is at its last vertex with x < xa
-  const auto it = std::lower_bound(b.begin() + clean_b, b.end(), xa, [](Vec2f p, float x) { return p.x < x; });
+  const auto it =
+      std::lower_bound(b.begin() + clean_b, b.end(), xa, [](Vec2f p, float x) { return p.x < x; });
   return {clean_a, uint32_t(it - b.begin()) - 1};
 }
 
 // The merge of tile_merge from the cut (i, j) to the end: the triangles, and one edge per triangle.
-void tile_merge_tail(std::span<const Vec2f> a, std::span<const Vec2f> b, CrossEdge from, uint32_t base_a,
-                     uint32_t base_b, uint32_t* tri, CrossEdge* edges) {
+void tile_merge_tail(std::span<const Vec2f> a, std::span<const Vec2f> b, CrossEdge from,
+                     uint32_t base_a, uint32_t base_b, uint32_t* tri, CrossEdge* edges) {
   const uint32_t na = uint32_t(a.size()), nb = uint32_t(b.size());
   uint32_t i = from.a, j = from.b;
   for (uint32_t t = 0, steps = na - 1 - i + nb - 1 - j; t < steps; ++t) {
@@ -169,18 +176,20 @@ void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker:
     const std::span<const Vec2f> a = outline(fa), c = outline(fb);
     uint32_t* tri = out_indices + size_t(3) * tri_base[s];
     if (a.empty() || c.empty()) continue;  // no triangles, no neighbours across
-    if (fa == fb) {  // vertex i is vertex i's neighbour
+    if (fa == fb) {                        // vertex i is vertex i's neighbour
       tile_same_frame(uint32_t(a.size()), vbase[b], vbase[b + 1], tri);
       next_link[b] = prev_link[b + 1] = identity.data();
       continue;
     }
-    BuildWorker::Impl::CachedStrip& e = w.strip_cache[(fa * 2654435761u ^ fb * 40503u) % w.strip_cache.size()];
+    BuildWorker::Impl::CachedStrip& e =
+        w.strip_cache[(fa * 2654435761u ^ fb * 40503u) % w.strip_cache.size()];
     if (e.build == build_number && e.frame_a == fa && e.frame_b == fb) {
       // The vertices of a strip's two lines are contiguous, so one offset moves the whole copy;
       // the links are relative to the lines, so they are shared, not copied.
       const uint32_t cb = strip_first[e.strip], delta = vbase[b] - vbase[cb];
       const uint32_t* from = out_indices + size_t(3) * tri_base[e.strip];
-      for (uint32_t i = 0, n = 3 * (tri_base[s + 1] - tri_base[s]); i < n; ++i) tri[i] = from[i] + delta;
+      for (uint32_t i = 0, n = 3 * (tri_base[s + 1] - tri_base[s]); i < n; ++i)
+        tri[i] = from[i] + delta;
       next_link[b] = next_link[cb];
       prev_link[b + 1] = prev_link[cb + 1];
       continue;
@@ -210,11 +219,14 @@ void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker:
         to = clean_end_cut(a, c, ea, ec);
         if (to.a < from.a || to.b < from.b) to = {na - 1, nc - 1};
       }
-      tile_strip(a.subspan(from.a, to.a - from.a + 1), c.subspan(from.b, to.b - from.b + 1), vbase[b] + from.a,
-                 vbase[b + 1] + from.b, options, w.tiling, t, w.edges.data() + k);
+      tile_strip(a.subspan(from.a, to.a - from.a + 1), c.subspan(from.b, to.b - from.b + 1),
+                 vbase[b] + from.a, vbase[b + 1] + from.b, options, w.tiling, t,
+                 w.edges.data() + k);
       const uint32_t middle = to.a - from.a + to.b - from.b;  // its triangles
-      for (uint32_t e_i = k; e_i <= k + middle; ++e_i) w.edges[e_i].a += from.a, w.edges[e_i].b += from.b;
-      tile_merge_tail(a, c, to, vbase[b], vbase[b + 1], t + 3 * middle, w.edges.data() + k + middle + 1);
+      for (uint32_t e_i = k; e_i <= k + middle; ++e_i)
+        w.edges[e_i].a += from.a, w.edges[e_i].b += from.b;
+      tile_merge_tail(a, c, to, vbase[b], vbase[b + 1], t + 3 * middle,
+                      w.edges.data() + k + middle + 1);
       link_nearest(s, w.edges.data(), strip_edge_count(a.size(), c.size()));
     }
     e = {build_number, fa, fb, s};

@@ -28,7 +28,8 @@ namespace {
 uint32_t thinning_stride(float d, const LodSettings& lod) {
   if (!(lod.thinning_distance > 0) || !(d >= lod.thinning_distance)) return 1;
   uint32_t stride = 2;
-  for (float r = d / lod.thinning_distance; r >= 2.0f && stride < lod.max_thinning; r *= 0.5f) stride *= 2;
+  for (float r = d / lod.thinning_distance; r >= 2.0f && stride < lod.max_thinning; r *= 0.5f)
+    stride *= 2;
   return std::min(stride, lod.max_thinning);
 }
 
@@ -52,7 +53,8 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
       dy = ym + m.world_y - view.eye[1];
       dz = m.line_world[k].world_z(xm) - view.eye[2];
     }
-    k = std::min(n - 1, k + thinning_stride(std::sqrt(dx * dx + dy * dy + dz * dz), m.settings.lod));
+    k = std::min(n - 1,
+                 k + thinning_stride(std::sqrt(dx * dx + dy * dy + dz * dz), m.settings.lod));
   }
   // Frustum culling of candidate pairs (a single line when there is only one).
   const auto visible = [&](uint32_t a, uint32_t b) {
@@ -74,7 +76,8 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
     return !box_outside_frustum(view.view_projection, lo, hi);
   };
   const uint32_t pairs = nc - 1;
-  for (uint32_t j = 0; j < pairs; ++j) m.pair_visible[j] = visible(m.candidates[j], m.candidates[j + 1]);
+  for (uint32_t j = 0; j < pairs; ++j)
+    m.pair_visible[j] = visible(m.candidates[j], m.candidates[j + 1]);
 
   m.built_count = m.strip_count = 0;
   if (nc == 1) {
@@ -105,7 +108,8 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
   }
   m.tri_base[0] = 0;
   for (uint32_t s = 0; s < m.strip_count; ++s) {
-    const size_t na = m.line_outline(m.strip_first[s]).size(), nb = m.line_outline(m.strip_first[s] + 1).size();
+    const size_t na = m.line_outline(m.strip_first[s]).size(),
+                 nb = m.line_outline(m.strip_first[s] + 1).size();
     m.tri_base[s + 1] = m.tri_base[s] + strip_triangle_count(na, nb);
   }
 
@@ -121,7 +125,8 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
       if (out.indices.capacity() < most.indices) out.indices.reserve(most.indices);
       out.vertices.resize(m.vbase[m.built_count]);
       out.indices.resize(size_t(3) * m.tri_base[m.strip_count]);
-      m.out_vertices = out.vertices.data(), m.out_indices = out.indices.data(), m.out_velocities = nullptr;
+      m.out_vertices = out.vertices.data(), m.out_indices = out.indices.data(),
+      m.out_velocities = nullptr;
     }
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "out of memory sizing the frame geometry");
@@ -143,7 +148,8 @@ Result<BuildPlan> WaveInstance::begin_build(const View& view, FrameGeometry& out
   plan.items[L.spray_update()] = m.built_count;
   plan.items[L.spray_plan()] = 1;
   plan.items[L.spray_emit()] = m.built_count;
-  for (uint32_t st : {L.spray_update(), L.spray_plan(), L.spray_emit()}) plan.phase[st] = BuildPhase::spray;
+  for (uint32_t st : {L.spray_update(), L.spray_plan(), L.spray_emit()})
+    plan.phase[st] = BuildPhase::spray;
   return plan;
 }
 

@@ -57,7 +57,8 @@ Status validate_noise_settings(const NoiseSettings& s) {
   if (s.octaves < 1 || s.octaves > 16) return bad("noise.octaves must be in [1, 16]");
   if (!power_of_two(s.table_length) || s.table_length < 16 || s.table_length > 65536)
     return bad("noise.table_length must be a power of two in [16, 65536]");
-  if (!(s.amplitude >= 0.0f && s.amplitude <= 0.5f)) return bad("noise.amplitude must be in [0, 0.5]");
+  if (!(s.amplitude >= 0.0f && s.amplitude <= 0.5f))
+    return bad("noise.amplitude must be in [0, 0.5]");
   return {};
 }
 
@@ -67,7 +68,8 @@ Result<NoiseTable> NoiseTable::create(const NoiseSettings& settings, uint32_t ro
   try {
     const uint32_t T = settings.table_length;
     const int max_fk = std::min<int>(kMaxRowFrequency, int((rows - 1) / 2));
-    const uint32_t max_ft = std::min<uint32_t>(T / 2, 1u << std::min<uint32_t>(settings.octaves, 16));
+    const uint32_t max_ft =
+        std::min<uint32_t>(T / 2, 1u << std::min<uint32_t>(settings.octaves, 16));
     detail::SplitMix64 rng(seed ^ 0x6e6f697365ull);  // "noise"
 
     // One complex time series per k-frequency: c_fk(t) = sum_ft A e^{i(2 pi ft t / T + phi)}.
@@ -79,7 +81,8 @@ Result<NoiseTable> NoiseTable::create(const NoiseSettings& settings, uint32_t ro
         const double phase = 2 * std::numbers::pi * rng.uniform();
         // ft = 0 with fk != 0: the rows' own small biases (sum to zero over k).
         if (ft == 0 && fk == 0) continue;
-        const double a = row_gain * (ft == 0 ? kRowBias : std::pow(double(ft), -0.5 * settings.beta));
+        const double a =
+            row_gain * (ft == 0 ? kRowBias : std::pow(double(ft), -0.5 * settings.beta));
         spec[ft] = std::polar(a, phase);
       }
       inverse_fft(spec);
@@ -111,7 +114,8 @@ Result<NoiseTable> NoiseTable::create(const NoiseSettings& settings, uint32_t ro
     table.values_.resize(field.size());
     long double stored_mean = 0;  // long double: the correction must be exact to ~1e-15
     for (size_t i = 0; i < field.size(); ++i) {
-      const double v = std::clamp(1.0 + field[i] * scale, 1.0 - settings.amplitude, 1.0 + settings.amplitude);
+      const double v =
+          std::clamp(1.0 + field[i] * scale, 1.0 - settings.amplitude, 1.0 + settings.amplitude);
       table.values_[i] = float(v);
       stored_mean += (long double)table.values_[i];
     }

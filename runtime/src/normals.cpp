@@ -13,9 +13,9 @@ namespace {
 
 // The normals of vertices 1 .. n-2 (the same arithmetic as the ends'), written out as a plain
 // loop over restrict pointers so that it vectorises.
-void interior_normals(const float* __restrict x, const float* __restrict y, const float* __restrict cx,
-                      const float* __restrict cy, float cz, uint32_t n, float* __restrict nx,
-                      float* __restrict ny, float* __restrict nz) {
+void interior_normals(const float* __restrict x, const float* __restrict y,
+                      const float* __restrict cx, const float* __restrict cy, float cz, uint32_t n,
+                      float* __restrict nx, float* __restrict ny, float* __restrict nz) {
   for (uint32_t i = 1; i + 1 < n; ++i) {
     const float ax = x[i + 1] - x[i - 1], ay = y[i + 1] - y[i - 1];
     const float mx = -cz * ay, my = cz * ax, mz = cx[i] * ay - cy[i] * ax;

@@ -15,7 +15,8 @@
 
 namespace breakwave {
 
-void WaveInstance::Impl::stage_smoothing(uint32_t pass, uint32_t begin, uint32_t end, BuildWorker::Impl& w) {
+void WaveInstance::Impl::stage_smoothing(uint32_t pass, uint32_t begin, uint32_t end,
+                                         BuildWorker::Impl& w) {
   // A pass past settings.smoothing.passes only carries the edge taper (StageLayout::passes).
   const float weight = pass < settings.smoothing.passes ? settings.smoothing.weight : 0.0f;
   const bool last = pass + 1 == stages.passes, taper = last && tapered();
@@ -48,7 +49,8 @@ void WaveInstance::Impl::stage_smoothing(uint32_t pass, uint32_t begin, uint32_t
       const float tx = x[i1] - x[i0], ty = y[i1] - y[i0], t2 = tx * tx + ty * ty;
       float mx = mean_x[i] - x[i], my = mean_y[i] - y[i];
       const bool along_ok = t2 > 0;  // no tangent (duplicate points): the vertex stays
-      const float along = (mx * tx + my * ty) / (along_ok ? t2 : 1.0f);  // the part along the outline
+      const float along =
+          (mx * tx + my * ty) / (along_ok ? t2 : 1.0f);  // the part along the outline
       mx -= along * tx, my -= along * ty;
       const float k = along_ok ? weight : 0.0f;
       dx[i] = std::clamp(x[i] + k * mx, g.x0, g.x1);

@@ -60,7 +60,8 @@ struct TilingWork {
     uint32_t* order = s.order.data();
     for (uint32_t i = 0; i < n; ++i) order[i] = lo + i;
     std::sort(order, order + n, [&](uint32_t a, uint32_t b) {
-      return p[a].x < p[b].x || (p[a].x == p[b].x && (p[a].y < p[b].y || (p[a].y == p[b].y && a < b)));
+      return p[a].x < p[b].x ||
+             (p[a].x == p[b].x && (p[a].y < p[b].y || (p[a].y == p[b].y && a < b)));
     });
     uint32_t* h = s.hull.data();
     uint32_t k = 0;
@@ -89,7 +90,8 @@ struct TilingWork {
   // Ekoule et al.: p'[lo..hi] for the chain p[lo..hi] with fixed ends. Hull vertices stay;
   // each concave section between two kept vertices is first flattened onto its own hull
   // (recursively), then projected onto the hull edge that spans it.
-  void hull_project(std::span<const Vec2f> p, uint32_t lo, uint32_t hi, uint32_t depth, uint32_t pool) {
+  void hull_project(std::span<const Vec2f> p, uint32_t lo, uint32_t hi, uint32_t depth,
+                    uint32_t pool) {
     Vec2f* q = s.projected.data();
     for (uint32_t i = lo; i <= hi; ++i) q[i] = p[i];
     if (hi - lo < 3 || depth > 8) {
@@ -139,8 +141,9 @@ struct TilingWork {
   }
 
   // Tiles one segment pair a[a0..a1] x b[b0..b1] by eq. (12).
-  void tile_segment(std::span<const Vec2f> a, std::span<const Vec2f> b, CrossEdge from, CrossEdge to,
-                    uint32_t base_a, uint32_t base_b, TilingWeights mode, uint32_t*& tri, CrossEdge*& edge) {
+  void tile_segment(std::span<const Vec2f> a, std::span<const Vec2f> b, CrossEdge from,
+                    CrossEdge to, uint32_t base_a, uint32_t base_b, TilingWeights mode,
+                    uint32_t*& tri, CrossEdge*& edge) {
     const uint32_t ma = to.a - from.a, mb = to.b - from.b;
     const float* wa = s.weight_a.data();
     const float* wb = s.weight_b.data();
@@ -152,21 +155,29 @@ struct TilingWork {
     uint32_t i = 0, j = 0;
     while (i < ma || j < mb) {
       bool step_a;
-      if (i == ma) step_a = false;
-      else if (j == mb) step_a = true;
+      if (i == ma)
+        step_a = false;
+      else if (j == mb)
+        step_a = true;
       else {
         const float da = need_weights ? std::abs(wa[i + 1] - wb[j]) : 1.0f;
         const float db = need_weights ? std::abs(wa[i] - wb[j + 1]) : 1.0f;
-        if (da != db) step_a = da < db;
+        if (da != db)
+          step_a = da < db;
         else  // a tie (always for one edge each): take the shorter diagonal
-          step_a = dist2(a[from.a + i + 1], b[from.b + j]) <= dist2(a[from.a + i], b[from.b + j + 1]);
+          step_a =
+              dist2(a[from.a + i + 1], b[from.b + j]) <= dist2(a[from.a + i], b[from.b + j + 1]);
       }
       const uint32_t ia = base_a + from.a + i, jb = base_b + from.b + j;
       if (step_a) {
-        tri[0] = ia; tri[1] = jb; tri[2] = ia + 1;
+        tri[0] = ia;
+        tri[1] = jb;
+        tri[2] = ia + 1;
         ++i;
       } else {
-        tri[0] = ia; tri[1] = jb; tri[2] = jb + 1;
+        tri[0] = ia;
+        tri[1] = jb;
+        tri[2] = jb + 1;
         ++j;
       }
       tri += 3;
@@ -189,13 +200,15 @@ struct TilingWork {
     while (options.partition && (pa < ca || pb < cb)) {
       const bool take_a = pb == cb || (pa < ca && a[s.clean_a[pa]].x <= b[s.clean_b[pb]].x);
       const float x = take_a ? a[s.clean_a[pa]].x : b[s.clean_b[pb]].x;
-      if (take_a) last_a = s.clean_a[pa++];
-      else last_b = s.clean_b[pb++];
+      if (take_a)
+        last_a = s.clean_a[pa++];
+      else
+        last_b = s.clean_b[pb++];
       if (last_a < 0 || last_b < 0) continue;
       // Single-valued at x: x is the vertex itself, or the next vertex is also clean (a
       // clean edge follows), or the outline has ended.
-      const auto single = [x](std::span<const Vec2f> p, int64_t last, uint32_t next_pos, uint32_t count,
-                              const std::vector<uint32_t>& clean) {
+      const auto single = [x](std::span<const Vec2f> p, int64_t last, uint32_t next_pos,
+                              uint32_t count, const std::vector<uint32_t>& clean) {
         return p[size_t(last)].x == x || size_t(last) + 1 == p.size() ||
                (next_pos < count && clean[next_pos] == uint32_t(last) + 1);
       };
@@ -211,8 +224,9 @@ struct TilingWork {
   }
 };
 
-void tile_strip(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t base_a, uint32_t base_b,
-                const TilingOptions& options, TilingScratch& scratch, uint32_t* triangles, CrossEdge* edges) {
+void tile_strip(std::span<const Vec2f> a, std::span<const Vec2f> b, uint32_t base_a,
+                uint32_t base_b, const TilingOptions& options, TilingScratch& scratch,
+                uint32_t* triangles, CrossEdge* edges) {
   if (a.empty() || b.empty()) return;
   scratch.reserve(std::max(a.size(), b.size()));
   TilingWork{scratch}.tile(a, b, base_a, base_b, options, triangles, edges);

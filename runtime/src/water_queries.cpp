@@ -198,7 +198,8 @@ WaterSample WaveInstance::Impl::evaluate(float X, float Z, int what) const {
 
 float WaveInstance::Impl::height_rate(uint32_t frame, float x) const {
   const float gx = std::clamp((x - grid_x0) * grid_inv_dx, 0.0f, float(grid_n - 1));
-  const uint32_t j = std::min(uint32_t(gx), grid_n - 2), next = (frame + 1) % uint32_t(frame_box.size());
+  const uint32_t j = std::min(uint32_t(gx), grid_n - 2),
+                 next = (frame + 1) % uint32_t(frame_box.size());
   const float fx = gx - float(j);
   const float* a = heights.data() + size_t(frame) * grid_n + j;
   const float* b = heights.data() + size_t(next) * grid_n + j;

@@ -42,11 +42,14 @@ Status check_seconds(const char* what, double seconds, double limit) {
 Status validate(const WaveSettings& s) {
   const auto bad = [](std::string m) { return Status(StatusCode::invalid_argument, std::move(m)); };
   if (s.lines < 1 || s.lines > 65536) return bad("lines must be in [1, 65536]");
-  if (!std::isfinite(s.line_spacing) || !(s.line_spacing > 0)) return bad("line_spacing must be > 0");
+  if (!std::isfinite(s.line_spacing) || !(s.line_spacing > 0))
+    return bad("line_spacing must be > 0");
   if (!std::isfinite(s.world_scale) || !(s.world_scale > 0) || s.world_scale > 1e6)
     return bad("world_scale must be in (0, 1e6]");
-  if (!std::isfinite(s.tick_hz) || !(s.tick_hz > 0) || s.tick_hz > 10000) return bad("tick_hz must be in (0, 10000]");
-  if (!std::isfinite(s.ds) || s.ds < 0 || s.ds > 1e9) return bad("ds must be in [0, 1e9] (0 = real time)");
+  if (!std::isfinite(s.tick_hz) || !(s.tick_hz > 0) || s.tick_hz > 10000)
+    return bad("tick_hz must be in (0, 10000]");
+  if (!std::isfinite(s.ds) || s.ds < 0 || s.ds > 1e9)
+    return bad("ds must be in [0, 1e9] (0 = real time)");
   if (Status st = validate_noise_settings(s.noise); !st.ok()) return st;
   if (Status st = validate_spray_settings(s.spray); !st.ok()) return st;
   if (!std::isfinite(s.smoothing.weight) || s.smoothing.weight < 0 || s.smoothing.weight > 1)
@@ -145,19 +148,21 @@ void WaveInstance::Impl::prepare_outlines(float decimation_tolerance) {
   float longest_edge = 0;
   for (size_t f = 0; f < F; ++f)
     for (uint32_t i = frame_offset[f] + 1; i < frame_offset[f + 1]; ++i)
-      longest_edge = std::max(longest_edge, std::hypot(points[i].x - points[i - 1].x,
-                                                       points[i].y - points[i - 1].y));
+      longest_edge = std::max(
+          longest_edge, std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y));
   smoothing_margin = settings.smoothing.weight * float(settings.smoothing.passes) * longest_edge;
   offshore_extent = std::max(std::abs(loop_box.x0), std::abs(loop_box.x1));
 }
 
-Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset, const WaveSettings& settings) {
+Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
+                                             const WaveSettings& settings) {
   if (!asset) return Status(StatusCode::invalid_argument, "create: asset is null");
   if (Status s = validate(settings); !s.ok()) return s;
   const AssetMetadata& meta = asset->metadata();
   const size_t F = asset->frame_count();
   if (F == 0) return Status(StatusCode::invalid_argument, "create: asset has no frames");
-  if (F > UINT32_MAX / 2) return Status(StatusCode::invalid_argument, "create: asset has too many frames");
+  if (F > UINT32_MAX / 2)
+    return Status(StatusCode::invalid_argument, "create: asset has too many frames");
   if (!(meta.frame_interval > 0) || !std::isfinite(meta.frame_interval))
     return Status(StatusCode::invalid_argument, "create: asset frame_interval must be > 0");
   if (Status s = check_create_budget(*asset, settings); !s.ok()) return s;
@@ -200,7 +205,8 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     m.frame_seconds = float(meta.frame_interval * time_scale);
     // Indices are 32-bit: every vertex and index of a frame must be addressable.
     if (double(settings.lines) * double(m.buffer_vertices) * 6.0 > double(UINT32_MAX))
-      return Status(StatusCode::invalid_argument, "create: lines x outline vertices is too large for 32-bit indices");
+      return Status(StatusCode::invalid_argument,
+                    "create: lines x outline vertices is too large for 32-bit indices");
 
     const size_t n = settings.lines, V = n * m.buffer_vertices;
     m.candidates.resize(n);
@@ -225,7 +231,8 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     m.init_queries();
     return inst;
   } catch (const std::bad_alloc&) {
-    return Status(StatusCode::out_of_memory, "create: out of memory (lines x outline vertices too large?)");
+    return Status(StatusCode::out_of_memory,
+                  "create: out of memory (lines x outline vertices too large?)");
   }
 }
 
@@ -284,10 +291,18 @@ Status WaveInstance::set_lod(const LodSettings& lod) {
 
 void add_stage_time(BuildPhase phase, double ms, FrameStats& st) {
   switch (phase) {
-    case BuildPhase::tiling: st.tiling_ms += ms; break;  // culling counts as tiling
-    case BuildPhase::smoothing: st.smoothing_ms += ms; break;
-    case BuildPhase::normals: st.normals_ms += ms; break;
-    case BuildPhase::spray: st.spray_ms += ms; break;
+    case BuildPhase::tiling:
+      st.tiling_ms += ms;
+      break;  // culling counts as tiling
+    case BuildPhase::smoothing:
+      st.smoothing_ms += ms;
+      break;
+    case BuildPhase::normals:
+      st.normals_ms += ms;
+      break;
+    case BuildPhase::spray:
+      st.spray_ms += ms;
+      break;
   }
 }
 
@@ -329,7 +344,8 @@ Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32
     try {
       m.pool = std::make_unique<BuildPool>(*this, threads);
     } catch (const std::bad_alloc&) {
-      return Status(StatusCode::out_of_memory, "build_parallel: out of memory starting the threads");
+      return Status(StatusCode::out_of_memory,
+                    "build_parallel: out of memory starting the threads");
     }
   }
   const auto t0 = Clock::now();
@@ -345,7 +361,8 @@ Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32
 
 FrameCounts WaveInstance::output_bounds(const Asset& asset, const WaveSettings& s) {
   const size_t n = s.lines, v = asset.max_outline_vertices();
-  return {n * v, 3 * (n > 1 ? n - 1 : 0) * 2 * (v ? v - 1 : 0), s.spray.enabled ? size_t(s.spray.max_sprites) : 0};
+  return {n * v, 3 * (n > 1 ? n - 1 : 0) * 2 * (v ? v - 1 : 0),
+          s.spray.enabled ? size_t(s.spray.max_sprites) : 0};
 }
 
 FrameCounts WaveInstance::output_bounds() const {
@@ -355,18 +372,22 @@ FrameCounts WaveInstance::output_bounds() const {
           m.settings.spray.enabled ? size_t(m.settings.spray.max_sprites) : 0};
 }
 
-Status WaveInstance::build_into(const View& view, const FrameSpans& out, FrameCounts& written, FrameStats* stats) {
+Status WaveInstance::build_into(const View& view, const FrameSpans& out, FrameCounts& written,
+                                FrameStats* stats) {
   Impl& m = *impl_;
   const FrameCounts most = output_bounds();
   const auto check = [](const char* name, size_t have, size_t need) {
     if (have >= need) return Status();
-    return Status(StatusCode::invalid_argument, std::string("build_into: ") + name + " holds " + std::to_string(have) +
-                                                    ", the bound (output_bounds) is " + std::to_string(need));
+    return Status(StatusCode::invalid_argument,
+                  std::string("build_into: ") + name + " holds " + std::to_string(have) +
+                      ", the bound (output_bounds) is " + std::to_string(need));
   };
-  for (const Status& s : {check("vertices", out.vertices.size(), most.vertices),
-                          check("indices", out.indices.size(), most.indices),
-                          check("sprites", out.sprites.size(), most.sprites),
-                          check("velocities", out.velocities.empty() ? most.vertices : out.velocities.size(), most.vertices)})
+  for (const Status& s :
+       {check("vertices", out.vertices.size(), most.vertices),
+        check("indices", out.indices.size(), most.indices),
+        check("sprites", out.sprites.size(), most.sprites),
+        check("velocities", out.velocities.empty() ? most.vertices : out.velocities.size(),
+              most.vertices)})
     if (!s.ok()) return s;
   m.spans = &out;
   const Status st = build(view, m.span_sprites);

@@ -40,7 +40,6 @@ struct LineFrame {
   float world_z(float x) const { return oz + x * nz; }
 };
 
-
 // Stage numbering of a build (see BuildPlan): fixed stages around the smoothing passes.
 struct StageLayout {
   uint32_t passes = 1;
@@ -97,9 +96,9 @@ struct WaveInstance::Impl {
   uint32_t cells_x = 0, cells_z = 0;
   float cell_x0 = 0, cell_z0 = 0, cell_inv = 1;
   void index_coast_cells();
-  float still_water = 0;    // flume y of still water [m, world units]
-  float offshore_extent = 0;  // largest |x| of any outline [m, world units]
-  Box2 loop_box;            // every outline of the loop (flume frame, world units)
+  float still_water = 0;       // flume y of still water [m, world units]
+  float offshore_extent = 0;   // largest |x| of any outline [m, world units]
+  Box2 loop_box;               // every outline of the loop (flume frame, world units)
   float smoothing_margin = 0;  // how far past the outlines' box smoothing may move a vertex
 
   // Water queries (water_queries.cpp): each stored frame's top surface height resampled on

@@ -78,7 +78,8 @@ TEST(BakeJob, WriteAndLoadRoundTrip) {
   // The segment lies in the recording and spans the requested periods.
   EXPECT_EQ(data.meta.loop_end - data.meta.loop_start, data.frames.size());
   EXPECT_LE(data.meta.loop_end, r.frames_recorded);
-  const double periods = double(data.frames.size()) * data.meta.frame_interval / data.meta.wavemaker_period;
+  const double periods =
+      double(data.frames.size()) * data.meta.frame_interval / data.meta.wavemaker_period;
   EXPECT_GE(periods, 1.0 - 1e-9);
   EXPECT_LE(periods, 2.0 + 1e-9);
   EXPECT_EQ(data.meta.scene_name, "tiny");
@@ -108,7 +109,8 @@ TEST(BakeJob, WriteAndLoadRoundTrip) {
     ASSERT_EQ(back.frames[i].splash.size(), data.frames[i].splash.size()) << "frame " << i;
     for (size_t k = 0; k < data.frames[i].outline.size(); ++k)
       // Rounding to the l0/128 grid: at most l0/256, plus float rounding of the decode.
-      ASSERT_NEAR(back.frames[i].outline[k].y, data.frames[i].outline[k].y, 1.001 * 0.04 / 256) << "frame " << i;
+      ASSERT_NEAR(back.frames[i].outline[k].y, data.frames[i].outline[k].y, 1.001 * 0.04 / 256)
+          << "frame " << i;
   }
   std::filesystem::remove(path);
 }
@@ -152,11 +154,15 @@ TEST(BakeJob, CancelStopsWithInterrupted) {
   std::atomic<bool> cancel{false};
   int calls = 0;
   // Cancel from the progress callback after a few reports, as a signal would mid-run.
-  auto baked = run_bake(scene.value(), settings, [&](const BakeProgress&) {
-    if (++calls == 3) cancel.store(true);
-  }, &cancel, 10);
+  auto baked = run_bake(
+      scene.value(), settings,
+      [&](const BakeProgress&) {
+        if (++calls == 3) cancel.store(true);
+      },
+      &cancel, 10);
   ASSERT_FALSE(baked.ok());
-  EXPECT_NE(baked.status().message().find("interrupted"), std::string::npos) << baked.status().message();
+  EXPECT_NE(baked.status().message().find("interrupted"), std::string::npos)
+      << baked.status().message();
 }
 
 TEST(BakeJob, LoopLongerThanTheRecordingFailsClearly) {
@@ -167,16 +173,19 @@ TEST(BakeJob, LoopLongerThanTheRecordingFailsClearly) {
   ASSERT_TRUE(scene.ok());
   auto baked = run_bake(scene.value(), settings);
   ASSERT_FALSE(baked.ok());
-  EXPECT_NE(baked.status().message().find("loop segment"), std::string::npos) << baked.status().message();
+  EXPECT_NE(baked.status().message().find("loop segment"), std::string::npos)
+      << baked.status().message();
 }
 
 TEST(BakeJob, BadSceneKeyIsNamed) {
   auto scene = load_baked_scene(kTiny, Preset::draft, {"physics.viscosity=1"});
   ASSERT_FALSE(scene.ok());
-  EXPECT_NE(scene.status().message().find("physics.viscosity"), std::string::npos) << scene.status().message();
+  EXPECT_NE(scene.status().message().find("physics.viscosity"), std::string::npos)
+      << scene.status().message();
   auto range = load_baked_scene(kTiny, Preset::standard, {"wavemaker.period=-1"});
   ASSERT_FALSE(range.ok());
-  EXPECT_NE(range.status().message().find("wavemaker.period"), std::string::npos) << range.status().message();
+  EXPECT_NE(range.status().message().find("wavemaker.period"), std::string::npos)
+      << range.status().message();
 }
 
 TEST(BakeJob, PresetNames) {

@@ -36,11 +36,14 @@ FrontErrors run_dam_break(const std::vector<std::string>& overrides) {
   e.ko_mps = test::mean_abs_difference(T, Z, reference.at("ko_mps"), &e.n_mps);
   e.ko_experiment = test::mean_abs_difference(T, Z, reference.at("ko_experiment"), &e.n_exp);
   e.martin_moyce = test::mean_abs_difference(T, Z, reference.at("martin_moyce"), &e.n_mm);
-  std::printf("dam break: %lld steps to T = %.3f, %zu particles, %.1f Poisson iterations/step, max Courant %.3f\n",
-              static_cast<long long>(solver->step_count()), T.back(), solver->particles().size(),
-              iterations / double(solver->step_count()), solver->max_courant());
-  std::printf("mean |dZ|: K&O MPS %.3f (%d points), K&O experiment %.3f (%d), Martin & Moyce %.3f (%d)\n", e.ko_mps,
-              e.n_mps, e.ko_experiment, e.n_exp, e.martin_moyce, e.n_mm);
+  std::printf(
+      "dam break: %lld steps to T = %.3f, %zu particles, %.1f Poisson iterations/step, max Courant "
+      "%.3f\n",
+      static_cast<long long>(solver->step_count()), T.back(), solver->particles().size(),
+      iterations / double(solver->step_count()), solver->max_courant());
+  std::printf(
+      "mean |dZ|: K&O MPS %.3f (%d points), K&O experiment %.3f (%d), Martin & Moyce %.3f (%d)\n",
+      e.ko_mps, e.n_mps, e.ko_experiment, e.n_exp, e.martin_moyce, e.n_mm);
   return e;
 }
 

@@ -16,11 +16,14 @@ using mps::ParticleType;
 
 namespace {
 
-std::string box_scene(const std::string& extra, const char* fluid = "x = [0.0, 0.1]\ny = [0.0, 0.08]") {
-  return "[physics]\nl0 = 0.01\n" + extra + "\n[time]\nend = 1.0\n[tank]\nwidth = 0.1\nheight = 0.12\n[[fluid]]\n" + fluid + "\n";
+std::string box_scene(const std::string& extra,
+                      const char* fluid = "x = [0.0, 0.1]\ny = [0.0, 0.08]") {
+  return "[physics]\nl0 = 0.01\n" + extra +
+         "\n[time]\nend = 1.0\n[tank]\nwidth = 0.1\nheight = 0.12\n[[fluid]]\n" + fluid + "\n";
 }
 
-std::unique_ptr<mps::Solver> solver_for(const std::string& text, std::vector<std::string> overrides = {}) {
+std::unique_ptr<mps::Solver> solver_for(const std::string& text,
+                                        std::vector<std::string> overrides = {}) {
   auto s = parse_scene(text, "test.toml", overrides);
   EXPECT_TRUE(s.ok()) << s.status().message();
   if (!s.ok()) return nullptr;
@@ -231,7 +234,8 @@ TEST(MpsSolver, ParticleStartingOutsideTheDomainIsRejected) {
   settings.domain_max_x = -0.5;
   auto s = mps::Solver::create(settings, p);
   ASSERT_FALSE(s.ok());
-  EXPECT_NE(s.status().message().find("outside the domain"), std::string::npos) << s.status().message();
+  EXPECT_NE(s.status().message().find("outside the domain"), std::string::npos)
+      << s.status().message();
 }
 
 TEST(MpsSolver, NonFiniteVelocityIsClearError) {
@@ -311,7 +315,8 @@ TEST(MpsSolver, ResultDoesNotDependOnThreadCount) {
 // list and the pair-geometry blocks to split.
 TEST(MpsSolver, LargeSceneDoesNotDependOnThreadCount) {
   const std::string text =
-      "[physics]\nl0 = 0.01\n[time]\nend = 1.0\n[tank]\nwidth = 0.4\nheight = 0.3\n[[fluid]]\nx = [0.0, 0.2]\n"
+      "[physics]\nl0 = 0.01\n[time]\nend = 1.0\n[tank]\nwidth = 0.4\nheight = 0.3\n[[fluid]]\nx = "
+      "[0.0, 0.2]\n"
       "y = [0.0, 0.25]\n";
   expect_same_for_any_thread_count(text, 25);
 }

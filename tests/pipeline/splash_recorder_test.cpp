@@ -15,14 +15,14 @@ using testing::add_particle;
 TEST(Splash, SelectsFluidOutsideTheBodyBelowTheLimitSortedById) {
   ParticleFrame f;
   f.l0 = 0.02;
-  add_particle(f, ParticleType::fluid, 0, 0, 0, 0, 1.0f);      // bulk
-  add_particle(f, ParticleType::fluid, 1, 2, 3, 4, 0.5f);      // spray
-  add_particle(f, ParticleType::wall, 0, 0, 0, 0, 0.1f);       // wall: never spray
-  add_particle(f, ParticleType::fluid, 5, 6, -1, 0, 0.949f);   // just below the limit
-  add_particle(f, ParticleType::fluid, 5, 6, 0, 0, 0.95f);     // at it: not below
+  add_particle(f, ParticleType::fluid, 0, 0, 0, 0, 1.0f);     // bulk
+  add_particle(f, ParticleType::fluid, 1, 2, 3, 4, 0.5f);     // spray
+  add_particle(f, ParticleType::wall, 0, 0, 0, 0, 0.1f);      // wall: never spray
+  add_particle(f, ParticleType::fluid, 5, 6, -1, 0, 0.949f);  // just below the limit
+  add_particle(f, ParticleType::fluid, 5, 6, 0, 0, 0.95f);    // at it: not below
   add_particle(f, ParticleType::dummy, 0, 0, 0, 0, 0.0f);
-  add_particle(f, ParticleType::fluid, 7, 7, 0, 0, 0.3f);      // low n/n0 but in the body: surface
-  f.id = {40, 30, 20, 10, 5, 1, 50};  // solver order need not be id order
+  add_particle(f, ParticleType::fluid, 7, 7, 0, 0, 0.3f);  // low n/n0 but in the body: surface
+  f.id = {40, 30, 20, 10, 5, 1, 50};                       // solver order need not be id order
   const std::vector<uint8_t> body = {1, 0, 0, 0, 0, 0, 1};
 
   std::vector<SplashParticle> out;
@@ -46,12 +46,12 @@ TEST(Splash, LeavesOutWhatTouchesTheBodyOrAWall) {
   add_particle(f, ParticleType::fluid, 0.0f, 0.0f, 0, 0, 1.0f);    // body
   add_particle(f, ParticleType::fluid, 0.0f, 0.025f, 0, 0, 0.4f);  // popped onto the body: 1.25 l0
   add_particle(f, ParticleType::wall, 1.0f, 0.0f, 0, 0, 0.6f);
-  add_particle(f, ParticleType::fluid, 1.0f, 0.02f, 0, 0, 0.3f);   // a film on the wall: 1 l0
+  add_particle(f, ParticleType::fluid, 1.0f, 0.02f, 0, 0, 0.3f);  // a film on the wall: 1 l0
   add_particle(f, ParticleType::dummy, 2.0f, 0.0f, 0, 0, 0.0f);
   add_particle(f, ParticleType::fluid, 2.0f, 0.029f, 0, 0, 0.3f);  // 1.45 l0 above a dummy
-  add_particle(f, ParticleType::fluid, 0.0f, 0.031f, 1, 0, 0.2f);   // 1.55 l0 above the body
+  add_particle(f, ParticleType::fluid, 0.0f, 0.031f, 1, 0, 0.2f);  // 1.55 l0 above the body
   add_particle(f, ParticleType::fluid, 0.5f, 0.5f, 2, 0, 0.1f);    // a lone droplet
-  add_particle(f, ParticleType::fluid, 0.5f, 0.51f, 3, 0, 0.1f);   // and its neighbour: not blockers
+  add_particle(f, ParticleType::fluid, 0.5f, 0.51f, 3, 0, 0.1f);  // and its neighbour: not blockers
   f.id = {1, 2, 3, 4, 5, 6, 7, 8, 9};
   const std::vector<uint8_t> body = {1, 0, 0, 0, 0, 0, 0, 0, 0};
   std::vector<SplashParticle> out;
@@ -167,11 +167,11 @@ TEST(Recorder, StoresFramesAtTheInterval) {
   EXPECT_DOUBLE_EQ(r.frame_interval, 1.0 / 120);
   for (size_t k = 0; k < r.frames.size(); ++k) {
     const double due = 0.1 + static_cast<double>(k) / 120;
-    EXPECT_GE(r.frames[k].time, due - 1e-9);    // the first step at or after the due time
+    EXPECT_GE(r.frames[k].time, due - 1e-9);  // the first step at or after the due time
     EXPECT_LT(r.frames[k].time, due + dt);
     EXPECT_DOUBLE_EQ(r.frames[k].wavemaker_phase, 2.0 * r.frames[k].time);
     EXPECT_FALSE(r.frames[k].outline.empty());
-    ASSERT_EQ(r.frames[k].splash.size(), 1u);   // the spray particle, not the bulk
+    ASSERT_EQ(r.frames[k].splash.size(), 1u);  // the spray particle, not the bulk
     EXPECT_FLOAT_EQ(r.frames[k].splash[0].speed(), 2.0f);
   }
   EXPECT_TRUE(r.particles.empty());  // raw frames only on request

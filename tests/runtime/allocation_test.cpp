@@ -28,8 +28,14 @@ void* counted(std::size_t n) {
 
 void* operator new(std::size_t n) { return counted(n); }
 void* operator new[](std::size_t n) { return counted(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept { ++g_allocations; return std::malloc(n ? n : 1); }
-void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { ++g_allocations; return std::malloc(n ? n : 1); }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  ++g_allocations;
+  return std::malloc(n ? n : 1);
+}
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept {
+  ++g_allocations;
+  return std::malloc(n ? n : 1);
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
@@ -59,7 +65,8 @@ TEST(Allocation, SteadyStateAdvanceAndBuildAllocateNothing) {
       if (f % 100 == 0) {  // the job interface too
         Result<BuildPlan> plan = w->begin_build(v, g);
         ASSERT_TRUE(plan.ok());
-        for (uint32_t st = 0; st < plan->stage_count; ++st) w->run_stage(st, 0, plan->items[st], worker, g);
+        for (uint32_t st = 0; st < plan->stage_count; ++st)
+          w->run_stage(st, 0, plan->items[st], worker, g);
         ASSERT_TRUE(w->end_build(g).ok());
       }
     }

@@ -97,9 +97,10 @@ inline void expect_no_belts(const std::shared_ptr<const Asset>& asset, const cha
   WaveSettings s = default_wave_settings();
   s.lines = 32;
   const BeltMeasures m = measure_belts(asset, s, 150);
-  std::printf("belt measures (%s, 32 lines, 150 frames, %zu sprites): slab correlation %.3f, "
-              "z coherence %.3f\n",
-              label, m.sprites, m.slab_correlation, m.z_coherence);
+  std::printf(
+      "belt measures (%s, 32 lines, 150 frames, %zu sprites): slab correlation %.3f, "
+      "z coherence %.3f\n",
+      label, m.sprites, m.slab_correlation, m.z_coherence);
   EXPECT_GT(m.sprites, min_sprites);
   EXPECT_LT(m.slab_correlation, 0.3);
   EXPECT_LT(m.z_coherence, 0.3);

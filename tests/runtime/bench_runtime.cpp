@@ -2,7 +2,8 @@
 // normals, spray) on the default-beach-sized synthetic asset, its scaling in lines and outline
 // vertices, the LOD knobs, and the cost of just writing the output bytes.
 //
-//   build-*/tests/runtime/bench_runtime --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build-*/tests/runtime/bench_runtime --benchmark_repetitions=5
+//   --benchmark_report_aggregates_only=true
 //
 // BREAKWAVE_BENCH_ASSET=out/beach.bwave adds the same frame on that asset (BM_Asset_*). The
 // BM_*Phases cases drive the job interface and time each phase in thread-CPU time (what a
@@ -66,7 +67,8 @@ WaveInstancePtr warm_instance(benchmark::State& state, const std::shared_ptr<con
 }
 
 // One frame = advance(1/60) + build(view), after a warm-up that covers lips and spray.
-void run_frames(benchmark::State& state, const std::shared_ptr<const Asset>& asset, const WaveSettings& s) {
+void run_frames(benchmark::State& state, const std::shared_ptr<const Asset>& asset,
+                const WaveSettings& s) {
   FrameGeometry g;
   View view;
   view.eye = {3.0f, 1.5f, -1.0f};
@@ -94,10 +96,11 @@ void run_frames(benchmark::State& state, const std::shared_ptr<const Asset>& ass
   state.counters["sprites"] = g.stats.sprites;
   state.counters["lines_built"] = g.stats.lines_built;
   // Time per output vertex, from the benchmark's own clock.
-  state.counters["ns_per_vertex"] = benchmark::Counter(double(g.stats.vertices) * n,
-                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  state.SetBytesProcessed(int64_t(n) * int64_t(g.vertices.size() * sizeof(SurfaceVertex) +
-                                               g.indices.size() * 4 + g.sprites.size() * sizeof(SpraySprite)));
+  state.counters["ns_per_vertex"] = benchmark::Counter(
+      double(g.stats.vertices) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.SetBytesProcessed(int64_t(n) *
+                          int64_t(g.vertices.size() * sizeof(SurfaceVertex) + g.indices.size() * 4 +
+                                  g.sprites.size() * sizeof(SpraySprite)));
 }
 
 // One frame through the job interface on this thread, each phase timed in thread-CPU time.
@@ -129,16 +132,20 @@ void run_phases(benchmark::State& state, const std::shared_ptr<const Asset>& ass
     benchmark::DoNotOptimize(g.vertices.data());
   }
   const double n = double(state.iterations());
-  const char* names[5] = {"advance_cpu_ms", "tiling_cpu_ms", "smoothing_cpu_ms", "normals_cpu_ms", "spray_cpu_ms"};
+  const char* names[5] = {"advance_cpu_ms", "tiling_cpu_ms", "smoothing_cpu_ms", "normals_cpu_ms",
+                          "spray_cpu_ms"};
   double total = 0;
   for (int i = 0; i < 5; ++i) state.counters[names[i]] = phase_ms[i] / n, total += phase_ms[i] / n;
   state.counters["build_cpu_ms"] = total;
   state.counters["vertices"] = g.stats.vertices;
   state.counters["sprites"] = g.stats.sprites;
-  state.counters["ns_per_vertex_cpu"] = total * 1e6 / double(std::max<uint32_t>(1, g.stats.vertices));
+  state.counters["ns_per_vertex_cpu"] =
+      total * 1e6 / double(std::max<uint32_t>(1, g.stats.vertices));
 }
 
-void BM_Frame_Phases(benchmark::State& state) { run_phases(state, asset_with_spacing(0.02f), uint32_t(state.range(0))); }
+void BM_Frame_Phases(benchmark::State& state) {
+  run_phases(state, asset_with_spacing(0.02f), uint32_t(state.range(0)));
+}
 BENCHMARK(BM_Frame_Phases)->Arg(256)->Unit(benchmark::kMillisecond);
 
 // A 12 m bay: the coast is an arc bending towards the shore (the synthetic flume is 6 m, the
@@ -168,7 +175,8 @@ void BM_Frame_Placement(benchmark::State& state) {
   const WavePlacement placements[3] = {WavePlacement{}, curved_coast(false), curved_coast(true)};
   WaveInstancePtr w[3];
   for (int i = 0; i < 3; ++i)
-    if (!(w[i] = warm_instance(state, asset_with_spacing(0.02f), s, view, g[i], placements[i]))) return;
+    if (!(w[i] = warm_instance(state, asset_with_spacing(0.02f), s, view, g[i], placements[i])))
+      return;
   double ms[3] = {};
   for (auto _ : state)
     for (int i = 0; i < 3; ++i) {
@@ -235,7 +243,14 @@ void BM_Frame_Lines(benchmark::State& state) {
   s.lines = uint32_t(state.range(0));
   run_frames(state, asset_with_spacing(0.02f), s);
 }
-BENCHMARK(BM_Frame_Lines)->Arg(16)->Arg(32)->Arg(64)->Arg(128)->Arg(256)->Arg(512)->Arg(1024)
+BENCHMARK(BM_Frame_Lines)
+    ->Arg(16)
+    ->Arg(32)
+    ->Arg(64)
+    ->Arg(128)
+    ->Arg(256)
+    ->Arg(512)
+    ->Arg(1024)
     ->Unit(benchmark::kMillisecond);
 
 // The curve in outline vertices at 256 lines (vertex spacing 0.04 / 0.02 / 0.01 / 0.005 m).
@@ -252,7 +267,13 @@ void BM_Frame_Decimation(benchmark::State& state) {
   s.lod.decimation_tolerance = float(state.range(0)) * 1e-4f;  // 0, 0.5, 1, 2, 5 mm
   run_frames(state, asset_with_spacing(0.02f), s);
 }
-BENCHMARK(BM_Frame_Decimation)->Arg(0)->Arg(5)->Arg(10)->Arg(20)->Arg(50)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Frame_Decimation)
+    ->Arg(0)
+    ->Arg(5)
+    ->Arg(10)
+    ->Arg(20)
+    ->Arg(50)
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Frame_Thinning(benchmark::State& state) {
   WaveSettings s;
@@ -330,10 +351,12 @@ void BM_WriteFrameBytes(benchmark::State& state) {
     benchmark::ClobberMemory();
   }
   state.counters["vertices"] = double(copy.vertices.size());
-  state.counters["ns_per_vertex"] = benchmark::Counter(double(copy.vertices.size()) * double(state.iterations()),
-                                                       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns_per_vertex"] =
+      benchmark::Counter(double(copy.vertices.size()) * double(state.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.SetBytesProcessed(int64_t(state.iterations()) *
-                          int64_t(copy.vertices.size() * sizeof(SurfaceVertex) + copy.indices.size() * 4 +
+                          int64_t(copy.vertices.size() * sizeof(SurfaceVertex) +
+                                  copy.indices.size() * 4 +
                                   copy.sprites.size() * sizeof(SpraySprite)));
 }
 BENCHMARK(BM_WriteFrameBytes)->Unit(benchmark::kMillisecond);
@@ -346,14 +369,22 @@ void register_asset_benchmarks(const char* path) {
     return;
   }
   std::shared_ptr<const Asset> asset = r.value();
-  benchmark::RegisterBenchmark("BM_Asset_Lines", [asset](benchmark::State& st) {
-    WaveSettings s;
-    s.lines = uint32_t(st.range(0));
-    run_frames(st, asset, s);
-  })->Arg(16)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_Asset_Phases", [asset](benchmark::State& st) {
-    run_phases(st, asset, uint32_t(st.range(0)));
-  })->Arg(256)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_Asset_Lines",
+                               [asset](benchmark::State& st) {
+                                 WaveSettings s;
+                                 s.lines = uint32_t(st.range(0));
+                                 run_frames(st, asset, s);
+                               })
+      ->Arg(16)
+      ->Arg(64)
+      ->Arg(256)
+      ->Arg(1024)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark(
+      "BM_Asset_Phases",
+      [asset](benchmark::State& st) { run_phases(st, asset, uint32_t(st.range(0))); })
+      ->Arg(256)
+      ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace
@@ -362,7 +393,8 @@ void register_asset_benchmarks(const char* path) {
 int main(int argc, char** argv) {
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  if (const char* path = std::getenv("BREAKWAVE_BENCH_ASSET")) breakwave::register_asset_benchmarks(path);
+  if (const char* path = std::getenv("BREAKWAVE_BENCH_ASSET"))
+    breakwave::register_asset_benchmarks(path);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -25,7 +25,8 @@ void play(WaveInstance& w, int frames, int every = 1) {
     if (f % every) continue;
     ASSERT_TRUE(w.build(View{}, g).ok());
     expect_sane(g);
-    for (uint32_t k = 0; k < w.settings().lines; ++k) ASSERT_LT(w.line_frame(k), beach()->frame_count());
+    for (uint32_t k = 0; k < w.settings().lines; ++k)
+      ASSERT_LT(w.line_frame(k), beach()->frame_count());
   }
 }
 
@@ -99,20 +100,22 @@ TEST(Extremes, NoiseExponentsAndBadNoise) {
   EXPECT_NE(r.status().message().find("beta"), std::string::npos) << r.status().message();
   s = {};
   s.noise.table_length = 3;
-  EXPECT_NE(WaveInstance::create(beach(), s).status().message().find("table_length"), std::string::npos);
+  EXPECT_NE(WaveInstance::create(beach(), s).status().message().find("table_length"),
+            std::string::npos);
 }
 
 TEST(Extremes, DegenerateOutlines) {
   AssetData d = testing::make_synthetic_asset_data();
   d.frames.resize(12);
   d.meta.loop_end = d.meta.loop_start + 12;
-  d.frames[1].outline = {{3.0f, 0.5f}};                       // one vertex
-  d.frames[2].outline.clear();                                  // empty frame
+  d.frames[1].outline = {{3.0f, 0.5f}};  // one vertex
+  d.frames[2].outline.clear();           // empty frame
   d.frames[2].splash.clear();
-  d.frames[3].outline.assign(50, Vec2f{2.0f, 0.6f});            // all duplicates
-  std::vector<Vec2f>& spike = d.frames[4].outline;              // vertical spikes
-  spike.insert(spike.begin() + 40, {{spike[40].x, 3.0f}, spike[40], {spike[40].x, -2.0f}, spike[40]});
-  std::vector<Vec2f>& dup = d.frames[5].outline;                // runs of duplicate points
+  d.frames[3].outline.assign(50, Vec2f{2.0f, 0.6f});  // all duplicates
+  std::vector<Vec2f>& spike = d.frames[4].outline;    // vertical spikes
+  spike.insert(spike.begin() + 40,
+               {{spike[40].x, 3.0f}, spike[40], {spike[40].x, -2.0f}, spike[40]});
+  std::vector<Vec2f>& dup = d.frames[5].outline;  // runs of duplicate points
   dup.insert(dup.begin() + 10, 5, dup[10]);
   dup.insert(dup.end(), 3, dup.back());
   d.frames[6].outline = {{1, 1}, {1, 1}};

@@ -27,8 +27,10 @@ inline void expect_sane(const FrameGeometry& g) {
     ASSERT_TRUE(v.foam >= 0 && v.foam <= 1);
   }
   for (const SpraySprite& s : g.sprites) {
-    ASSERT_TRUE(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) && std::isfinite(s.size));
-    ASSERT_TRUE(std::isfinite(s.r) && std::isfinite(s.g) && std::isfinite(s.b) && std::isfinite(s.a));
+    ASSERT_TRUE(std::isfinite(s.x) && std::isfinite(s.y) && std::isfinite(s.z) &&
+                std::isfinite(s.size));
+    ASSERT_TRUE(std::isfinite(s.r) && std::isfinite(s.g) && std::isfinite(s.b) &&
+                std::isfinite(s.a));
   }
   EXPECT_EQ(g.stats.vertices, g.vertices.size());
   EXPECT_EQ(g.stats.triangles * 3, g.indices.size());

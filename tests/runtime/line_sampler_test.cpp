@@ -1,11 +1,11 @@
+#include "line_sampler.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numeric>
-
-#include "line_sampler.hpp"
 
 namespace breakwave {
 namespace {
@@ -74,7 +74,10 @@ std::vector<int64_t> sway(uint32_t dk, const std::vector<uint64_t>& checkpoints)
       s.step();
       if (i % 64 == 0) {
         int64_t lo = s.steps(0), hi = lo;
-        for (uint32_t k = 1; k < 8; ++k) { lo = std::min(lo, s.steps(k)); hi = std::max(hi, s.steps(k)); }
+        for (uint32_t k = 1; k < 8; ++k) {
+          lo = std::min(lo, s.steps(k));
+          hi = std::max(hi, s.steps(k));
+        }
         worst = std::max(worst, hi - lo);
       }
     }
@@ -86,10 +89,11 @@ std::vector<int64_t> sway(uint32_t dk, const std::vector<uint64_t>& checkpoints)
 TEST(LineSampler, SwayStaysBoundedWithDkCyclingAndGrowsWithout) {
   const std::vector<uint64_t> cps = {1000000, 3000000, 10000000};
   const std::vector<int64_t> with = sway(20, cps), without = sway(0, cps);
-  std::printf("phase spread [stored frames] after 1e6 / 3e6 / 1e7 ticks: dk=20: %lld %lld %lld;"
-              " dk=0: %lld %lld %lld\n",
-              (long long)with[0], (long long)with[1], (long long)with[2], (long long)without[0],
-              (long long)without[1], (long long)without[2]);
+  std::printf(
+      "phase spread [stored frames] after 1e6 / 3e6 / 1e7 ticks: dk=20: %lld %lld %lld;"
+      " dk=0: %lld %lld %lld\n",
+      (long long)with[0], (long long)with[1], (long long)with[2], (long long)without[0],
+      (long long)without[1], (long long)without[2]);
   EXPECT_LE(with[2], 2 * with[0] + 2) << "bounded with dk";
   EXPECT_GE(without[2], 5 * without[0]) << "grows without dk";
   EXPECT_GT(without[2], 10 * with[2]);

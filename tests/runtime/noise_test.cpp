@@ -1,11 +1,11 @@
+#include "noise.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <vector>
-
-#include "noise.hpp"
 
 namespace breakwave {
 namespace {
@@ -41,7 +41,11 @@ double spectral_slope(const NoiseTable& t, uint32_t f0, uint32_t f1) {
   double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
   for (uint32_t f = f0; f <= f1; ++f) {
     const double x = std::log(double(f)), y = std::log(power[f]);
-    sx += x; sy += y; sxx += x * x; sxy += x * y; n += 1;
+    sx += x;
+    sy += y;
+    sxx += x * x;
+    sxy += x * y;
+    n += 1;
   }
   return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
@@ -91,12 +95,18 @@ TEST(Noise, NeighbouringRowsAreCorrelatedAndTheTableIsCyclicInK) {
   const auto corr = [&](uint32_t a, uint32_t b) {
     double ma = 0, mb = 0;
     const uint32_t T = t.columns();
-    for (uint32_t i = 0; i < T; ++i) { ma += t.stored(a, i); mb += t.stored(b, i); }
-    ma /= T; mb /= T;
+    for (uint32_t i = 0; i < T; ++i) {
+      ma += t.stored(a, i);
+      mb += t.stored(b, i);
+    }
+    ma /= T;
+    mb /= T;
     double sab = 0, saa = 0, sbb = 0;
     for (uint32_t i = 0; i < T; ++i) {
       const double x = t.stored(a, i) - ma, y = t.stored(b, i) - mb;
-      sab += x * y; saa += x * x; sbb += y * y;
+      sab += x * y;
+      saa += x * x;
+      sbb += y * y;
     }
     return sab / std::sqrt(saa * sbb);
   };
@@ -119,20 +129,26 @@ TEST(Noise, SameSeedSameFieldOtherSeedOtherField) {
 TEST(Noise, OutOfRangeSettingsAreRefused) {
   const auto refused = [](NoiseSettings s) {
     auto r = NoiseTable::create(s, 16, 1);
-    return !r.ok() && r.status().code() == StatusCode::invalid_argument && !r.status().message().empty();
+    return !r.ok() && r.status().code() == StatusCode::invalid_argument &&
+           !r.status().message().empty();
   };
   NoiseSettings s;
   s.beta = -0.5f;
   EXPECT_TRUE(refused(s));
-  s = {}; s.beta = std::nanf("");
+  s = {};
+  s.beta = std::nanf("");
   EXPECT_TRUE(refused(s));
-  s = {}; s.table_length = 1000;
+  s = {};
+  s.table_length = 1000;
   EXPECT_TRUE(refused(s));
-  s = {}; s.table_length = 8;
+  s = {};
+  s.table_length = 8;
   EXPECT_TRUE(refused(s));
-  s = {}; s.octaves = 0;
+  s = {};
+  s.octaves = 0;
   EXPECT_TRUE(refused(s));
-  s = {}; s.amplitude = 0.7f;
+  s = {};
+  s.amplitude = 0.7f;
   EXPECT_TRUE(refused(s));
   EXPECT_FALSE(NoiseTable::create(NoiseSettings{}, 0, 1).ok());
   EXPECT_TRUE(NoiseTable::create(NoiseSettings{}, 1, 1).ok());

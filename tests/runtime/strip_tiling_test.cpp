@@ -5,10 +5,10 @@
 
 #include <vector>
 
-#include "tiling.hpp"
 #include "breakwave/wave_instance.hpp"
 #include "instance_helpers.hpp"
 #include "synthetic_asset.hpp"
+#include "tiling.hpp"
 
 namespace breakwave {
 namespace {
@@ -40,7 +40,8 @@ TEST(StripTiling, InstanceStripsEqualTileStrip) {
     std::vector<std::vector<Vec2f>> line(1);
     std::vector<uint32_t> base{0};
     for (size_t v = 0; v < g.vertices.size(); ++v) {
-      if (v > 0 && g.vertices[v].pz != g.vertices[v - 1].pz) line.emplace_back(), base.push_back(uint32_t(v));
+      if (v > 0 && g.vertices[v].pz != g.vertices[v - 1].pz)
+        line.emplace_back(), base.push_back(uint32_t(v));
       line.back().push_back({g.vertices[v].px, g.vertices[v].py});
     }
     ASSERT_EQ(line.size(), s.lines);
@@ -51,8 +52,8 @@ TEST(StripTiling, InstanceStripsEqualTileStrip) {
       const uint32_t n = strip_triangle_count(a.size(), b.size());
       tri.assign(3 * size_t(n), 0);
       edges.assign(strip_edge_count(a.size(), b.size()), {});
-      tile_strip(a, b, base[k], base[k + 1], TilingOptions{s.tiling_weights, true}, scratch, tri.data(),
-                 edges.data());
+      tile_strip(a, b, base[k], base[k + 1], TilingOptions{s.tiling_weights, true}, scratch,
+                 tri.data(), edges.data());
       ASSERT_LE(at + tri.size(), g.indices.size());
       for (size_t i = 0; i < tri.size(); ++i)
         ASSERT_EQ(g.indices[at + i], tri[i]) << "frame " << f << " strip " << k << " index " << i;

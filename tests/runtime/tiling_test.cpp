@@ -1,3 +1,5 @@
+#include "tiling.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,8 +7,6 @@
 #include <map>
 #include <numbers>
 #include <vector>
-
-#include "tiling.hpp"
 
 namespace breakwave {
 namespace {
@@ -18,13 +18,14 @@ struct Tiled {
 
 constexpr uint32_t kBaseA = 1000, kBaseB = 5000;
 
-Tiled tile(const std::vector<Vec2f>& a, const std::vector<Vec2f>& b, TilingWeights w = TilingWeights::ekoule,
-           bool partition = true) {
+Tiled tile(const std::vector<Vec2f>& a, const std::vector<Vec2f>& b,
+           TilingWeights w = TilingWeights::ekoule, bool partition = true) {
   TilingScratch scratch;
   Tiled t;
   t.tri.assign(3 * strip_triangle_count(a.size(), b.size()), ~0u);
   t.edges.assign(strip_edge_count(a.size(), b.size()), CrossEdge{~0u, ~0u});
-  tile_strip(a, b, kBaseA, kBaseB, TilingOptions{w, partition}, scratch, t.tri.data(), t.edges.data());
+  tile_strip(a, b, kBaseA, kBaseB, TilingOptions{w, partition}, scratch, t.tri.data(),
+             t.edges.data());
   return t;
 }
 
@@ -56,7 +57,8 @@ void expect_watertight(const std::vector<Vec2f>& a, const std::vector<Vec2f>& b,
     const auto it = uses.find({kBaseB + j, kBaseB + j + 1});
     EXPECT_TRUE(it != uses.end() && it->second == 1) << "edge " << j << " of outline b";
   }
-  EXPECT_EQ(uses.size(), a.size() + b.size() - 2) << "no edge joins non-adjacent vertices of one outline";
+  EXPECT_EQ(uses.size(), a.size() + b.size() - 2)
+      << "no edge joins non-adjacent vertices of one outline";
 }
 
 std::vector<Vec2f> wave(uint32_t n, float crest, float amp) {
@@ -183,12 +185,13 @@ TEST(Tiling, EkouleWeightsAvoidFoldsThatArcLengthMakes) {
   for (float x = 5.25f; x <= 10.0f; x += 0.25f) a.push_back({x, 0});
   std::vector<Vec2f> b;
   for (float x = 0; x <= 10.0f; x += 0.5f) b.push_back({x, 0.3f});
-  const Tiled ek = tile(a, b, TilingWeights::ekoule, false), len = tile(a, b, TilingWeights::arc_length, false);
+  const Tiled ek = tile(a, b, TilingWeights::ekoule, false),
+              len = tile(a, b, TilingWeights::arc_length, false);
   expect_watertight(a, b, ek);
   expect_watertight(a, b, len);
   const int f_ek = folded(a, b, ek), f_len = folded(a, b, len);
-  std::printf("folded triangles on the concave pair: ekoule %d, arc length %d (of %zu)\n", f_ek, f_len,
-              ek.tri.size() / 3);
+  std::printf("folded triangles on the concave pair: ekoule %d, arc length %d (of %zu)\n", f_ek,
+              f_len, ek.tri.size() / 3);
   EXPECT_EQ(f_ek, 0);
   EXPECT_GT(f_len, 0);
   // With the partition on, the result is watertight too.

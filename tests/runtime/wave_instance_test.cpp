@@ -1,10 +1,11 @@
+#include "breakwave/wave_instance.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-#include "breakwave/wave_instance.hpp"
 #include "instance_helpers.hpp"
 #include "synthetic_asset.hpp"
 
@@ -62,7 +63,8 @@ TEST(WaveInstance, TrianglesFaceOutward) {
   // Face normals agree with the vertex normals (counter-clockwise seen from outside).
   int agree = 0, total = 0;
   for (size_t t = 0; t < g.indices.size(); t += 3) {
-    const SurfaceVertex &a = g.vertices[g.indices[t]], &b = g.vertices[g.indices[t + 1]], &c = g.vertices[g.indices[t + 2]];
+    const SurfaceVertex &a = g.vertices[g.indices[t]], &b = g.vertices[g.indices[t + 1]],
+                        &c = g.vertices[g.indices[t + 2]];
     const float ux = b.px - a.px, uy = b.py - a.py, uz = b.pz - a.pz;
     const float vx = c.px - a.px, vy = c.py - a.py, vz = c.pz - a.pz;
     const float nx = uy * vz - uz * vy, ny = uz * vx - ux * vz, nz = ux * vy - uy * vx;
@@ -207,7 +209,8 @@ TEST(WaveInstance, SmoothingPullsVerticesTowardsTheAdjacentLines) {
     double sum = 0;
     size_t n = 0;
     for (size_t t = 0; t < g.indices.size(); ++t) {
-      const SurfaceVertex &a = g.vertices[g.indices[t]], &b = g.vertices[g.indices[t - t % 3 + (t + 1) % 3]];
+      const SurfaceVertex &a = g.vertices[g.indices[t]],
+                          &b = g.vertices[g.indices[t - t % 3 + (t + 1) % 3]];
       if (a.pz == b.pz) continue;
       sum += (a.px - b.px) * (a.px - b.px) + (a.py - b.py) * (a.py - b.py);
       ++n;
@@ -222,26 +225,35 @@ TEST(WaveInstance, SmoothingPullsVerticesTowardsTheAdjacentLines) {
 TEST(WaveInstance, RefusesBadSettings) {
   const auto refused = [](WaveSettings s) {
     auto r = WaveInstance::create(beach(), s);
-    return !r.ok() && r.status().code() == StatusCode::invalid_argument && !r.status().message().empty();
+    return !r.ok() && r.status().code() == StatusCode::invalid_argument &&
+           !r.status().message().empty();
   };
   WaveSettings s;
   s.lines = 0;
   EXPECT_TRUE(refused(s));
-  s = {}; s.line_spacing = -1;
+  s = {};
+  s.line_spacing = -1;
   EXPECT_TRUE(refused(s));
-  s = {}; s.world_scale = 0;
+  s = {};
+  s.world_scale = 0;
   EXPECT_TRUE(refused(s));
-  s = {}; s.noise.beta = 7;
+  s = {};
+  s.noise.beta = 7;
   EXPECT_TRUE(refused(s));
-  s = {}; s.noise.table_length = 100;
+  s = {};
+  s.noise.table_length = 100;
   EXPECT_TRUE(refused(s));
-  s = {}; s.ds = -1;
+  s = {};
+  s.ds = -1;
   EXPECT_TRUE(refused(s));
-  s = {}; s.spray.lifespan_min = 0;
+  s = {};
+  s.spray.lifespan_min = 0;
   EXPECT_TRUE(refused(s));
-  s = {}; s.smoothing.weight = 2;
+  s = {};
+  s.smoothing.weight = 2;
   EXPECT_TRUE(refused(s));
-  s = {}; s.lod.max_thinning = 3;
+  s = {};
+  s.lod.max_thinning = 3;
   EXPECT_TRUE(refused(s));
   EXPECT_FALSE(WaveInstance::create(nullptr, WaveSettings{}).ok());
   auto w = make_instance(beach(), lines(2));

@@ -14,7 +14,9 @@ namespace breakwave::bake {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 // The still-water level [m]: the top of the initial water at the paddle side, i.e. of the
 // water boxes that hold the paddle face at rest (or, without a wavemaker, the leftmost
@@ -61,17 +63,21 @@ class SolverSource final : public ParticleSource {
 
 const char* phase_name(BakePhase phase) {
   switch (phase) {
-    case BakePhase::spin_up: return "spin-up";
-    case BakePhase::record: return "record";
-    case BakePhase::loop: return "loop";
-    case BakePhase::build: return "build";
+    case BakePhase::spin_up:
+      return "spin-up";
+    case BakePhase::record:
+      return "record";
+    case BakePhase::loop:
+      return "loop";
+    case BakePhase::build:
+      return "build";
   }
   return "?";
 }
 
 Result<BakeOutput> run_bake(const Scene& scene, const BakeSettings& settings,
-                            const std::function<void(const BakeProgress&)>& progress, const std::atomic<bool>* cancel,
-                            int64_t progress_every) {
+                            const std::function<void(const BakeProgress&)>& progress,
+                            const std::atomic<bool>* cancel, int64_t progress_every) {
   const auto t_start = Clock::now();
   auto made = make_solver(scene);
   if (!made.ok()) return made.status();
@@ -113,7 +119,8 @@ Result<BakeOutput> run_bake(const Scene& scene, const BakeSettings& settings,
   if (Status s = observe(); !s.ok()) return s;
   while (solver.time() < scene.end_time - 1e-12) {
     if (cancel != nullptr && cancel->load(std::memory_order_relaxed))
-      return Status(StatusCode::internal, "interrupted at step " + std::to_string(solver.step_count()) +
+      return Status(StatusCode::internal, "interrupted at step " +
+                                              std::to_string(solver.step_count()) +
                                               ", t = " + std::to_string(solver.time()) + " s");
     const auto t0 = Clock::now();
     Status s = solver.step();
@@ -121,7 +128,8 @@ Result<BakeOutput> run_bake(const Scene& scene, const BakeSettings& settings,
     if (!s.ok()) return s;
     if (Status r = observe(); !r.ok()) return r;
     const BakePhase phase = solver.time() < scene.spin_up ? BakePhase::spin_up : BakePhase::record;
-    if (progress_every > 0 && (solver.step_count() % progress_every == 0 || phase != state.phase)) tell(phase);
+    if (progress_every > 0 && (solver.step_count() % progress_every == 0 || phase != state.phase))
+      tell(phase);
   }
   report.steps = solver.step_count();
   report.simulated_time = solver.time();
@@ -139,7 +147,8 @@ Result<BakeOutput> run_bake(const Scene& scene, const BakeSettings& settings,
   report.timings.loop = seconds_since(t0);
   if (!found.ok())
     return Status(found.status().code(), "loop segment: " + found.status().message() + " (" +
-                                             std::to_string(report.frames_recorded) + " frames recorded after the " +
+                                             std::to_string(report.frames_recorded) +
+                                             " frames recorded after the " +
                                              std::to_string(scene.spin_up) + " s spin-up)");
   report.loop = found.value();
 

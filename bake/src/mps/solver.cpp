@@ -16,7 +16,9 @@ bool outside(const SolverSettings& s, double x, double y) {
   return x < s.domain_min_x || x > s.domain_max_x || y < s.domain_min_y || y > s.domain_max_y;
 }
 
-Status bad(const std::string& what) { return {StatusCode::invalid_argument, "MPS solver: " + what}; }
+Status bad(const std::string& what) {
+  return {StatusCode::invalid_argument, "MPS solver: " + what};
+}
 
 Status validate(const SolverSettings& s, const Particles& p, std::size_t motions) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
@@ -25,26 +27,34 @@ Status validate(const SolverSettings& s, const Particles& p, std::size_t motions
   if (!(s.nu >= 0.0 && std::isfinite(s.nu))) return bad("nu must be >= 0");
   if (!std::isfinite(s.gx) || !std::isfinite(s.gy)) return bad("gravity must be finite");
   if (!(s.dt >= 0.0 && std::isfinite(s.dt))) return bad("dt must be >= 0");
-  if (s.dt == 0.0 && !(positive(s.courant) && positive(s.dt_max))) return bad("CFL stepping needs courant > 0 and dt_max > 0");
+  if (s.dt == 0.0 && !(positive(s.courant) && positive(s.dt_max)))
+    return bad("CFL stepping needs courant > 0 and dt_max > 0");
   if (!(s.re_density > 1.0 && s.re_density <= 5.0)) return bad("re_density must be in (1, 5] l0");
-  if (!(s.re_laplacian > 1.0 && s.re_laplacian <= 5.0)) return bad("re_laplacian must be in (1, 5] l0");
+  if (!(s.re_laplacian > 1.0 && s.re_laplacian <= 5.0))
+    return bad("re_laplacian must be in (1, 5] l0");
   if (!(s.surface_beta > 0.0 && s.surface_beta < 1.0)) return bad("surface_beta must be in (0, 1)");
-  if (!(s.surface_neighbours >= 0.0 && s.surface_neighbours < 1.0)) return bad("surface_neighbours must be in [0, 1)");
-  if (!(s.surface_sheet >= 0.0 && s.surface_sheet <= 1.0)) return bad("surface_sheet must be in [0, 1]");
+  if (!(s.surface_neighbours >= 0.0 && s.surface_neighbours < 1.0))
+    return bad("surface_neighbours must be in [0, 1)");
+  if (!(s.surface_sheet >= 0.0 && s.surface_sheet <= 1.0))
+    return bad("surface_sheet must be in [0, 1]");
   if (!(s.relaxation >= 0.0 && s.relaxation <= 1.0)) return bad("relaxation must be in [0, 1]");
   if (!(s.tolerance > 0.0 && s.tolerance < 1.0)) return bad("tolerance must be in (0, 1)");
   if (s.max_iterations < 1) return bad("max_iterations must be >= 1");
-  if (!(s.collision_distance >= 0.0 && s.collision_distance < 1.0)) return bad("collision_distance must be in [0, 1) l0");
+  if (!(s.collision_distance >= 0.0 && s.collision_distance < 1.0))
+    return bad("collision_distance must be in [0, 1) l0");
   if (!(s.restitution >= 0.0 && s.restitution <= 1.0)) return bad("restitution must be in [0, 1]");
   if (s.reorder_interval < 0) return bad("reorder_interval must be >= 0");
-  if (!(s.max_escaped_fraction >= 0.0 && s.max_escaped_fraction <= 1.0)) return bad("max_escaped_fraction must be in [0, 1]");
+  if (!(s.max_escaped_fraction >= 0.0 && s.max_escaped_fraction <= 1.0))
+    return bad("max_escaped_fraction must be in [0, 1]");
   const std::size_t n = p.size();
-  if (p.type.size() != n || p.motion.size() != n || p.x.size() != n || p.y.size() != n || p.x0.size() != n ||
-      p.y0.size() != n || p.vx.size() != n || p.vy.size() != n || p.p.size() != n || p.n.size() != n)
+  if (p.type.size() != n || p.motion.size() != n || p.x.size() != n || p.y.size() != n ||
+      p.x0.size() != n || p.y0.size() != n || p.vx.size() != n || p.vy.size() != n ||
+      p.p.size() != n || p.n.size() != n)
     return bad("particle arrays differ in length");
   if (p.count(ParticleType::fluid) == 0) return bad("the scene has no fluid particles");
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i])) return bad("particle " + std::to_string(p.id[i]) + " has a non-finite position");
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]))
+      return bad("particle " + std::to_string(p.id[i]) + " has a non-finite position");
     if (outside(s, p.x[i], p.y[i]))
       return bad("particle " + std::to_string(p.id[i]) + " starts outside the domain");
     if (p.motion[i] != kStaticWall && (p.motion[i] < 0 || std::size_t(p.motion[i]) >= motions))
@@ -61,7 +71,8 @@ Result<std::unique_ptr<Solver>> Solver::create(const SolverSettings& settings, P
   return std::unique_ptr<Solver>(new Solver(settings, std::move(particles), std::move(motions)));
 }
 
-Solver::Solver(const SolverSettings& settings, Particles particles, std::vector<PistonMotion> motions)
+Solver::Solver(const SolverSettings& settings, Particles particles,
+               std::vector<PistonMotion> motions)
     : settings_(settings),
       particles_(std::move(particles)),
       motions_(std::move(motions)),
@@ -102,7 +113,8 @@ double Solver::choose_dt() const {
   constexpr double kStepMargin = 0.8, kMaxGrowth = 1.2;
   double vmax2 = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i)
-    vmax2 = std::max(vmax2, particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
+    vmax2 =
+        std::max(vmax2, particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
   const double vmax = std::sqrt(vmax2);
   const double g = std::hypot(settings_.gx, settings_.gy);
   double dt = settings_.dt_max;
@@ -141,15 +153,19 @@ std::string courant_summary(double requested, double measured, std::int64_t retr
 
 std::string Solver::where(std::size_t i) const {
   char buf[256];
-  std::snprintf(buf, sizeof buf, "step %lld, t = %.6f s, particle %d (%s) at (%.6g, %.6g) v = (%.6g, %.6g)",
+  std::snprintf(buf, sizeof buf,
+                "step %lld, t = %.6f s, particle %d (%s) at (%.6g, %.6g) v = (%.6g, %.6g)",
                 static_cast<long long>(step_count_ + 1), time_, particles_.id[i],
-                particles_.type[i] == ParticleType::fluid ? "fluid" : particles_.type[i] == ParticleType::wall ? "wall" : "dummy",
-                particles_.x[i], particles_.y[i],
-                particles_.vx[i], particles_.vy[i]);
+                particles_.type[i] == ParticleType::fluid  ? "fluid"
+                : particles_.type[i] == ParticleType::wall ? "wall"
+                                                           : "dummy",
+                particles_.x[i], particles_.y[i], particles_.vx[i], particles_.vy[i]);
   return buf;
 }
 
-bool Solver::outside_domain(std::size_t i) const { return outside(settings_, particles_.x[i], particles_.y[i]); }
+bool Solver::outside_domain(std::size_t i) const {
+  return outside(settings_, particles_.x[i], particles_.y[i]);
+}
 
 // Fails on a non-finite value, a wall particle out of the domain or too much fluid lost;
 // removes the fluid particles out of the domain (see SolverSettings::domain_min_x).
@@ -158,16 +174,19 @@ Status Solver::check_state() {
   const double initial_fluid = static_cast<double>(fluid_count_ + escaped_);
   std::size_t escaped = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) || !std::isfinite(p.vy[i]) ||
-        !std::isfinite(p.p[i]))
+    if (!std::isfinite(p.x[i]) || !std::isfinite(p.y[i]) || !std::isfinite(p.vx[i]) ||
+        !std::isfinite(p.vy[i]) || !std::isfinite(p.p[i]))
       return {StatusCode::internal, "MPS solver: non-finite value at " + where(i)};
     if (!outside_domain(i)) continue;
     if (p.type[i] != ParticleType::fluid)
-      return {StatusCode::internal, "MPS solver: a wall or dummy particle left the domain at " + where(i)};
+      return {StatusCode::internal,
+              "MPS solver: a wall or dummy particle left the domain at " + where(i)};
     ++escaped;
     if (static_cast<double>(escaped_ + escaped) > settings_.max_escaped_fraction * initial_fluid) {
       char buf[160];
-      std::snprintf(buf, sizeof buf, "MPS solver: %zu fluid particle(s) left the domain, more than solver.max_escaped_fraction = %g of the fluid; the last one at ",
+      std::snprintf(buf, sizeof buf,
+                    "MPS solver: %zu fluid particle(s) left the domain, more than "
+                    "solver.max_escaped_fraction = %g of the fluid; the last one at ",
                     escaped_ + escaped, settings_.max_escaped_fraction);
       return {StatusCode::internal, buf + where(i)};
     }
@@ -186,13 +205,15 @@ void Solver::reorder() {
   order_.erase(std::remove_if(order_.begin(), order_.end(),
                               [&](std::int32_t i) {
                                 const auto k = static_cast<std::size_t>(i);
-                                return particles_.type[k] == ParticleType::fluid && outside_domain(k);
+                                return particles_.type[k] == ParticleType::fluid &&
+                                       outside_domain(k);
                               }),
                order_.end());
   auto permute = [&](auto& v) {
     auto copy = v;
     v.resize(order_.size());
-    for (std::size_t k = 0; k < order_.size(); ++k) v[k] = copy[static_cast<std::size_t>(order_[k])];
+    for (std::size_t k = 0; k < order_.size(); ++k)
+      v[k] = copy[static_cast<std::size_t>(order_[k])];
   };
   Particles& p = particles_;
   permute(p.id);
@@ -215,7 +236,9 @@ void Solver::reorder() {
 }
 
 // The neighbour list holds every pair closer than the larger influence radius.
-double Solver::list_radius() const { return std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0; }
+double Solver::list_radius() const {
+  return std::max(settings_.re_density, settings_.re_laplacian) * settings_.l0;
+}
 
 // The list at the present positions, which are kept so that list_is_stale() can bound how
 // far the particles have moved since. Dummy particles get no row (listed_, set in

@@ -20,7 +20,9 @@ inline std::size_t u(Index i) { return static_cast<std::size_t>(i); }
 }  // namespace
 
 Status Solver::step() {
-  if (settings_.reorder_interval > 0 && step_count_ > 0 && step_count_ % settings_.reorder_interval == 0) reorder();
+  if (settings_.reorder_interval > 0 && step_count_ > 0 &&
+      step_count_ % settings_.reorder_interval == 0)
+    reorder();
   double dt = choose_dt();
   // choose_dt() bounds the step by the velocity at its start; the pressure gradient and
   // the collisions can then make it faster (a splash thrown at 60 m/s in one step of the
@@ -90,16 +92,17 @@ Status Solver::advance(double dt) {
   double vmax2 = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (particles_.type[i] == ParticleType::fluid)
-      vmax2 = std::max(vmax2, particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
+      vmax2 = std::max(vmax2,
+                       particles_.vx[i] * particles_.vx[i] + particles_.vy[i] * particles_.vy[i]);
   last_.courant = std::sqrt(vmax2) * dt / settings_.l0;
   return Status::Ok();
 }
 
 // One pass over the pairs at the start-of-step positions: the number density n^k for the
-// density term of the mixed source (rows with a pressure equation), and the viscosity term (Laplacian model, eq. (3)) of
-// the fluid, kept in ax_, ay_. One sqrt and one division per pair (with SSE2 two pairs at a
-// time), and branch-free weights: about half of the listed pairs lie outside re_density, a
-// branch there mispredicts.
+// density term of the mixed source (rows with a pressure equation), and the viscosity term
+// (Laplacian model, eq. (3)) of the fluid, kept in ax_, ay_. One sqrt and one division per pair
+// (with SSE2 two pairs at a time), and branch-free weights: about half of the listed pairs lie
+// outside re_density, a branch there mispredicts.
 void Solver::start_of_step_pairs() {
   const Particles& p = particles_;
   const Index n = static_cast<Index>(p.size());
@@ -120,8 +123,10 @@ void Solver::start_of_step_pairs() {
 #if defined(__SSE2__)
     // Two pairs at a time; the sums still run in list order.
     for (; k + 2 <= end; k += 2) {
-      const auto j0 = static_cast<std::size_t>(neighbours_.index[k]), j1 = static_cast<std::size_t>(neighbours_.index[k + 1]);
-      const __m128d inv_r = inverse_distance(_mm_set_pd(p.x[j1] - xi, p.x[j0] - xi), _mm_set_pd(p.y[j1] - yi, p.y[j0] - yi));
+      const auto j0 = static_cast<std::size_t>(neighbours_.index[k]),
+                 j1 = static_cast<std::size_t>(neighbours_.index[k + 1]);
+      const __m128d inv_r = inverse_distance(_mm_set_pd(p.x[j1] - xi, p.x[j0] - xi),
+                                             _mm_set_pd(p.y[j1] - yi, p.y[j0] - yi));
       alignas(16) double wn[2], wl[2];
       _mm_store_pd(wn, weight_inverse(inv_r, rn));
       _mm_store_pd(wl, weight_inverse(inv_r, rl));
@@ -290,7 +295,8 @@ void Solver::number_density() {
     }
     p.n[i] = sum;
     near_[i] = static_cast<std::int32_t>(m - begin);
-    by_density_[i] = p.type[i] == ParticleType::dummy || sum < limit || double(near_[i]) < min_count ? 1 : 0;
+    by_density_[i] =
+        p.type[i] == ParticleType::dummy || sum < limit || double(near_[i]) < min_count ? 1 : 0;
     corrective_matrix(i);  // over the inner pairs just written, while they are in cache
   }
 }
@@ -382,8 +388,8 @@ void Solver::pressure_source(double dt, int& surface_particles) {
   const double gamma = settings_.relaxation;
   const bool mixed = settings_.source == SourceTerm::mixed;
   // The corrected divergence follows the gradient model; with the pmin gradient it is plain.
-  const bool corrected_div =
-      settings_.divergence == DivergenceModel::corrected && settings_.gradient == GradientModel::corrected;
+  const bool corrected_div = settings_.divergence == DivergenceModel::corrected &&
+                             settings_.gradient == GradientModel::corrected;
   // At 0.2 (the gradient's trust level) a particle leaves the beach at t = 5.5 s.
   constexpr double kDivergenceTrust = 0.4;
   const double density_gamma = mixed ? gamma : (gamma > 0.0 ? gamma : 1.0);
@@ -401,8 +407,12 @@ void Solver::pressure_source(double dt, int& surface_particles) {
   // in the Laplacian like fluid but carry no source, dilute the hydrostatic gradient
   // (0.91 rho g in the 0.3 m tank: the fluid sinks and the tank goes unstable).
   const double wall_gx = dt * settings_.gx, wall_gy = dt * settings_.gy;
-  auto star_vx = [&](std::size_t j) { return p.vx[j] + (p.type[j] == ParticleType::wall ? wall_gx : 0.0); };
-  auto star_vy = [&](std::size_t j) { return p.vy[j] + (p.type[j] == ParticleType::wall ? wall_gy : 0.0); };
+  auto star_vx = [&](std::size_t j) {
+    return p.vx[j] + (p.type[j] == ParticleType::wall ? wall_gx : 0.0);
+  };
+  auto star_vy = [&](std::size_t j) {
+    return p.vy[j] + (p.type[j] == ParticleType::wall ? wall_gy : 0.0);
+  };
   int surface_count = 0;
 #pragma omp for schedule(static) nowait
   for (Index ii = 0; ii < n; ++ii) {
@@ -451,7 +461,8 @@ void Solver::pressure_source(double dt, int& surface_particles) {
           // of the pair's divergence, has no equation (Gauss: the sum of the sources over
           // all rows must stay the total flux rho g / l0 per column).
           const double twice = p.type[j] == ParticleType::dummy ? 2.0 : 1.0;
-          div += twice * ((star_vx(j) - star_vx(i)) * inner_gx_[k] + (star_vy(j) - star_vy(i)) * inner_gy_[k]);
+          div += twice * ((star_vx(j) - star_vx(i)) * inner_gx_[k] +
+                          (star_vy(j) - star_vy(i)) * inner_gy_[k]);
         }
         src -= rho / dt * kDim / n0 * div;
       }
@@ -466,16 +477,21 @@ void Solver::pressure_source(double dt, int& surface_particles) {
 Status Solver::solve_pressure() {
   Particles& p = particles_;
   const double c = 2.0 * kDim / (lattice_.lambda * lattice_.n0_laplacian);
-  const PoissonResult r = pressure_->solve(p, neighbours_, pair_wl_, surface_, ax_, c, settings_, p.p);
+  const PoissonResult r =
+      pressure_->solve(p, neighbours_, pair_wl_, surface_, ax_, c, settings_, p.p);
   last_.poisson_iterations = r.iterations;
   last_.poisson_error = r.error;
   if (!r.converged) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "MPS solver: pressure Poisson equation not converged (%d iterations, residual %.3g > %.3g) at step %lld, t = %.6f s",
-                  r.iterations, r.error, settings_.tolerance, static_cast<long long>(step_count_ + 1), time_);
+    std::snprintf(buf, sizeof buf,
+                  "MPS solver: pressure Poisson equation not converged (%d iterations, residual "
+                  "%.3g > %.3g) at step %lld, t = %.6f s",
+                  r.iterations, r.error, settings_.tolerance,
+                  static_cast<long long>(step_count_ + 1), time_);
     return {StatusCode::internal, buf};
   }
-  for (std::size_t i = 0; i < p.size(); ++i) p.p[i] = std::max(p.p[i], 0.0);  // clamp negative pressure
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.p[i] = std::max(p.p[i], 0.0);  // clamp negative pressure
   return Status::Ok();
 }
 
@@ -517,7 +533,8 @@ void Solver::correct_velocity(double dt) {
       gx += (p.p[j] - pmin) * mask * inner_gx_[k];
       gy += (p.p[j] - pmin) * mask * inner_gy_[k];
     }
-    const double mxx = cinv_xx_[i], mxy = cinv_xy_[i], myy = cinv_yy_[i];  // C^-1, d I in a full lattice
+    const double mxx = cinv_xx_[i], mxy = cinv_xy_[i],
+                 myy = cinv_yy_[i];  // C^-1, d I in a full lattice
     const double dvx = scale * (mxx * gx + mxy * gy), dvy = scale * (mxy * gx + myy * gy);
     p.vx[i] += dvx;
     p.vy[i] += dvy;

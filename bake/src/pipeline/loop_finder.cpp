@@ -13,7 +13,9 @@ namespace breakwave::bake {
 
 namespace {
 
-Status bad(std::string what) { return {StatusCode::invalid_argument, "loop finder: " + std::move(what)}; }
+Status bad(std::string what) {
+  return {StatusCode::invalid_argument, "loop finder: " + std::move(what)};
+}
 
 double wrap_phase(double d) { return std::remainder(d, 2 * std::numbers::pi); }
 
@@ -51,8 +53,10 @@ double median(std::vector<double> v) {
   return *mid;
 }
 
-Status validate(std::span<const RecordedFrame> frames, double frame_interval, const LoopSettings& s) {
-  if (!(frame_interval > 0) || !std::isfinite(frame_interval)) return bad("frame_interval must be positive");
+Status validate(std::span<const RecordedFrame> frames, double frame_interval,
+                const LoopSettings& s) {
+  if (!(frame_interval > 0) || !std::isfinite(frame_interval))
+    return bad("frame_interval must be positive");
   if (!(s.period >= 0) || !std::isfinite(s.period)) return bad("period must be >= 0 seconds");
   if (s.period > 0 && !(s.min_periods > 0)) return bad("min_periods must be positive");
   if (s.period > 0 && s.max_periods != 0 && !(s.max_periods >= s.min_periods))
@@ -60,9 +64,11 @@ Status validate(std::span<const RecordedFrame> frames, double frame_interval, co
   if (s.period == 0 && s.min_frames < 1) return bad("min_frames must be at least 1");
   if (!(s.phase_tolerance >= 0)) return bad("phase_tolerance must be >= 0");
   if (s.samples < 2) return bad("samples must be at least 2");
-  if (!(s.overturn_weight >= 0) || !std::isfinite(s.overturn_weight)) return bad("overturn_weight must be >= 0");
+  if (!(s.overturn_weight >= 0) || !std::isfinite(s.overturn_weight))
+    return bad("overturn_weight must be >= 0");
   for (size_t f = 0; f < frames.size(); ++f)
-    if (frames[f].outline.empty()) return bad("frame " + std::to_string(f) + " has an empty outline");
+    if (frames[f].outline.empty())
+      return bad("frame " + std::to_string(f) + " has an empty outline");
   return {};
 }
 
@@ -102,14 +108,17 @@ Result<LoopResult> find_loop(std::span<const RecordedFrame> frames, double frame
   if (phased) {
     const double frames_per_period = settings.period / frame_interval;
     const double slack = settings.phase_tolerance / (2 * std::numbers::pi);
-    min_len = static_cast<size_t>(std::max(1.0, std::ceil((settings.min_periods - slack) * frames_per_period)));
-    max_len = settings.max_periods > 0
-                  ? static_cast<size_t>(std::floor((settings.max_periods + slack) * frames_per_period))
-                  : n;
+    min_len = static_cast<size_t>(
+        std::max(1.0, std::ceil((settings.min_periods - slack) * frames_per_period)));
+    max_len =
+        settings.max_periods > 0
+            ? static_cast<size_t>(std::floor((settings.max_periods + slack) * frames_per_period))
+            : n;
   }
   if (n == 0 || settings.first_frame + min_len >= n)
-    return bad("the recording has " + std::to_string(n) + " frames, too few for a loop of at least " +
-               std::to_string(min_len) + " frames starting at frame " + std::to_string(settings.first_frame));
+    return bad("the recording has " + std::to_string(n) +
+               " frames, too few for a loop of at least " + std::to_string(min_len) +
+               " frames starting at frame " + std::to_string(settings.first_frame));
 
   const Profiles profiles = sample_all(frames, settings.samples);
   const double w = settings.overturn_weight;

@@ -11,24 +11,24 @@ namespace breakwave {
 
 // One surface vertex, interleaved for a direct GPU upload (28 bytes).
 struct SurfaceVertex {
-  float px, py, pz;   // world position [m]
-  float nx, ny, nz;   // unit normal
-  float foam;         // 0 = clear water, 1 = full foam
+  float px, py, pz;  // world position [m]
+  float nx, ny, nz;  // unit normal
+  float foam;        // 0 = clear water, 1 = full foam
 };
 
 // One spray sprite (44 bytes). Draw it soft (a round falloff), optionally stretched along its
 // velocity (motion blur). Opacity already fades over the sprite's life.
 struct SpraySprite {
-  float x, y, z;      // world position [m]
-  float size;         // world-space diameter [m]
-  float r, g, b, a;   // colour and opacity
+  float x, y, z;                 // world position [m]
+  float size;                    // world-space diameter [m]
+  float r, g, b, a;              // colour and opacity
   float vx = 0, vy = 0, vz = 0;  // world velocity [m/s] (0 from writers that do not set it)
 };
 
 // Per-frame counts and the time of each build phase [ms], filled by build().
 struct FrameStats {
-  uint32_t lines_total = 0;      // lines in the instance
-  uint32_t lines_built = 0;      // lines in view after culling and thinning
+  uint32_t lines_total = 0;  // lines in the instance
+  uint32_t lines_built = 0;  // lines in view after culling and thinning
   uint32_t triangles = 0;
   uint32_t vertices = 0;
   uint32_t sprites = 0;
@@ -43,7 +43,7 @@ struct FrameStats {
 // WaveInstance::output_bounds() long.
 struct FrameSpans {
   std::span<SurfaceVertex> vertices;
-  std::span<uint32_t> indices;                 // triangle list, as FrameGeometry's
+  std::span<uint32_t> indices;  // triangle list, as FrameGeometry's
   std::span<SpraySprite> sprites;
   std::span<std::array<float, 3>> velocities;  // optional, one per vertex [m/s]; empty: none
 };
@@ -55,7 +55,7 @@ struct FrameCounts {
 
 struct FrameGeometry {
   std::vector<SurfaceVertex> vertices;
-  std::vector<uint32_t> indices;        // triangle list, counter-clockwise seen from outside
+  std::vector<uint32_t> indices;  // triangle list, counter-clockwise seen from outside
   std::vector<SpraySprite> sprites;
   FrameStats stats;
 };

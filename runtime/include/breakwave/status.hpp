@@ -41,8 +41,8 @@ class Status {
 template <typename T>
 class Result {
  public:
-  Result(T value) : data_(std::move(value)) {}              // NOLINT(implicit)
-  Result(Status status) : data_(std::move(status)) {}       // NOLINT(implicit)
+  Result(T value) : data_(std::move(value)) {}         // NOLINT(implicit)
+  Result(Status status) : data_(std::move(status)) {}  // NOLINT(implicit)
   Result(StatusCode code, std::string message) : data_(Status(code, std::move(message))) {}
 
   bool ok() const { return std::holds_alternative<T>(data_); }

@@ -32,7 +32,8 @@ const char* preset_name(Preset preset);
 // Loads `path` with the overrides, then applies the preset by scaling physics.l0 (after the
 // overrides, so `--set physics.l0=...` is scaled too). `bake_settings` receives the scene
 // text with the preset and overrides, for AssetMetadata::bake_settings.
-Result<Scene> load_baked_scene(const std::string& path, Preset preset, const std::vector<std::string>& overrides,
+Result<Scene> load_baked_scene(const std::string& path, Preset preset,
+                               const std::vector<std::string>& overrides,
                                std::string* bake_settings = nullptr);
 
 struct BakeSettings {

@@ -113,7 +113,7 @@ class Solver {
   std::vector<double> ax_, ay_, dvx_, dvy_;  // scratch, sized once
   // Per neighbour-list entry at the post-collision positions: w(re_laplacian).
   std::vector<double> pair_wl_;
-  std::vector<double> n_start_;  // number density at the start of the step (mixed source)
+  std::vector<double> n_start_;     // number density at the start of the step (mixed source)
   std::vector<std::int32_t> near_;  // neighbours inside re_density (free-surface check)
   // The pairs inside re_density (w > 0), compacted at the start of each particle's range
   // of the list: entries offset[i] .. offset[i] + near_[i]. The divergence and gradient
@@ -128,8 +128,8 @@ class Solver {
   std::vector<double> start_x_, start_y_, start_vx_, start_vy_, start_p_;
   // C_i^-1 (symmetric: xx, xy, yy) of the corrected gradient and divergence; d I elsewhere.
   std::vector<double> cinv_xx_, cinv_xy_, cinv_yy_;
-  std::vector<double> cdet_;  // det C_i where C_i^-1 is used, else 0
-  std::vector<std::uint8_t> listed_;      // which particles get a row: see build_list()
+  std::vector<double> cdet_;          // det C_i where C_i^-1 is used, else 0
+  std::vector<std::uint8_t> listed_;  // which particles get a row: see build_list()
   std::vector<std::uint8_t> surface_;
   std::vector<std::uint8_t> by_density_;  // free surface by n* or the neighbour count
   std::vector<std::int32_t> order_;

@@ -7,7 +7,7 @@ namespace breakwave::bake::mps {
 
 enum class SourceTerm : std::uint8_t {
   standard,  // (gamma rho / dt^2) (n* - n0) / n0, Koshizuka & Oka 1996 with relaxation
-  mixed,     // (rho / dt) div u* + gamma (rho / (dt dt_max)) (n^k - n0) / n0, Tanaka & Masunaga 2010
+  mixed,  // (rho / dt) div u* + gamma (rho / (dt dt_max)) (n^k - n0) / n0, Tanaka & Masunaga 2010
 };
 
 // Pressure gradient model. Both subtract the local minimum pressure (Koshizuka et al. 1998),
@@ -31,16 +31,20 @@ enum class DivergenceModel : std::uint8_t {
               // trust level a particle leaves it: not the default (issue 3).
 };
 
-enum class Preconditioner : std::uint8_t { incomplete_cholesky, jacobi, modified_incomplete_cholesky };
+enum class Preconditioner : std::uint8_t {
+  incomplete_cholesky,
+  jacobi,
+  modified_incomplete_cholesky
+};
 
 struct SolverSettings {
-  double l0 = 0.01;            // initial particle spacing [m]
-  double rho = 1000.0;         // density [kg/m^3]
-  double nu = 1.0e-6;          // kinematic viscosity [m^2/s]
-  double gx = 0.0, gy = -9.81; // gravity [m/s^2]
+  double l0 = 0.01;             // initial particle spacing [m]
+  double rho = 1000.0;          // density [kg/m^3]
+  double nu = 1.0e-6;           // kinematic viscosity [m^2/s]
+  double gx = 0.0, gy = -9.81;  // gravity [m/s^2]
 
-  double dt = 0.0;             // fixed time step [s]; 0 = CFL-limited up to dt_max
-  double dt_max = 1.0e-3;      // [s] largest step when CFL-limited
+  double dt = 0.0;         // fixed time step [s]; 0 = CFL-limited up to dt_max
+  double dt_max = 1.0e-3;  // [s] largest step when CFL-limited
   // When CFL-limited, every step keeps C = max fluid |u| dt / l0 (u at the step's end) <= courant:
   // Solver::step() redoes a step that ends over it at a smaller dt.
   double courant = 0.2;
@@ -48,7 +52,8 @@ struct SolverSettings {
   double re_density = 2.1;     // influence radius for number density and gradient [l0]
   double re_laplacian = 3.1;   // influence radius for the Laplacian [l0]
   double surface_beta = 0.97;  // free surface where n* < beta n0
-  double surface_neighbours = 0.0;  // also free surface where the neighbour count < this x lattice count
+  double surface_neighbours =
+      0.0;  // also free surface where the neighbour count < this x lattice count
   // Also free surface where at least this fraction of the neighbours inside re_density
   // (dummies aside) are free surface: a jet, sheet or droplet one or two particles thick
   // (0 = off). Without it such a particle, once a close approach lifts its n* over beta n0,
@@ -66,7 +71,7 @@ struct SolverSettings {
   // in the 5 s hydrostatic tank 0.01 lets density errors pile up into pressure bursts (RMS
   // 4.5 % of rho g H over [2, 5] s, 449 of 3001 steps above 3 %); 0.05 gives 1.07 % (1 step).
   double relaxation = 0.05;
-  double tolerance = 1.0e-6;   // relative residual of the Poisson solve
+  double tolerance = 1.0e-6;  // relative residual of the Poisson solve
   int max_iterations = 2000;
   Preconditioner preconditioner = Preconditioner::modified_incomplete_cholesky;
   double collision_distance = 0.5;  // [l0] pairs closer than this are pushed apart

@@ -20,27 +20,27 @@
 namespace breakwave::bake {
 
 struct LoopSettings {
-  double period = 0;            // wavemaker period [s]; 0: no wavemaker (lengths from min/max_frames)
-  double min_periods = 2;       // sb - sa >= min_periods * period
-  double max_periods = 4;       // sb - sa <= max_periods * period (0: up to the whole recording)
-  size_t min_frames = 2;        // without a wavemaker: sb - sa >= min_frames
-  size_t max_frames = 0;        // without a wavemaker: sb - sa <= max_frames (0: no limit)
+  double period = 0;       // wavemaker period [s]; 0: no wavemaker (lengths from min/max_frames)
+  double min_periods = 2;  // sb - sa >= min_periods * period
+  double max_periods = 4;  // sb - sa <= max_periods * period (0: up to the whole recording)
+  size_t min_frames = 2;   // without a wavemaker: sb - sa >= min_frames
+  size_t max_frames = 0;   // without a wavemaker: sb - sa <= max_frames (0: no limit)
   double phase_tolerance = 0.15;  // |wrap(phase_b - phase_a)| <= this [rad]
-  size_t first_frame = 0;       // earliest sa (e.g. skip frames still ramping up)
-  int samples = 256;            // x samples over the outlines' extent
-  double overturn_weight = 1;   // w above
+  size_t first_frame = 0;         // earliest sa (e.g. skip frames still ramping up)
+  int samples = 256;              // x samples over the outlines' extent
+  double overturn_weight = 1;     // w above
 };
 
 struct LoopResult {
-  uint32_t start = 0;            // sa: first stored frame (index into the recording)
-  uint32_t end = 0;              // sb: one past the last stored frame; frame sb ~ frame sa
-  double phase_error = 0;        // wrap(phase_sb - phase_sa) [rad]
-  double seam_error_rms = 0;     // D(sa, sb) [m]
-  double seam_error_max = 0;     // max_i of |top| and |low| differences between sa and sb [m]
-  double frame_motion_rms = 0;   // median over the segment of D(i, i+1) [m]
-  double frame_motion_max = 0;   // median over the segment of the max difference (i, i+1) [m]
-  double wave_height = 0;        // median over x of (max - min over the segment of top) [m]
-  size_t candidates = 0;         // pairs that met the length and phase conditions
+  uint32_t start = 0;           // sa: first stored frame (index into the recording)
+  uint32_t end = 0;             // sb: one past the last stored frame; frame sb ~ frame sa
+  double phase_error = 0;       // wrap(phase_sb - phase_sa) [rad]
+  double seam_error_rms = 0;    // D(sa, sb) [m]
+  double seam_error_max = 0;    // max_i of |top| and |low| differences between sa and sb [m]
+  double frame_motion_rms = 0;  // median over the segment of D(i, i+1) [m]
+  double frame_motion_max = 0;  // median over the segment of the max difference (i, i+1) [m]
+  double wave_height = 0;       // median over x of (max - min over the segment of top) [m]
+  size_t candidates = 0;        // pairs that met the length and phase conditions
 };
 
 // Fails with invalid_argument when the settings are out of range, the frames have empty

@@ -17,8 +17,8 @@ struct ProfileSampling {
 // For each sample x_i: top[i] = the highest crossing of the outline with the vertical line
 // at x_i, low[i] = the lowest. They differ only where the outline overturns (crest over
 // trough), so comparing both captures the overturning parts. Samples beyond the outline's
-// x extent take the height of its leftmost or rightmost point, whichever is nearer. An empty outline
-// gives zeros. `top` and `low` have the same size.
+// x extent take the height of its leftmost or rightmost point, whichever is nearer. An empty
+// outline gives zeros. `top` and `low` have the same size.
 void sample_profile(std::span<const Vec2f> outline, ProfileSampling sampling, std::span<float> top,
                     std::span<float> low);
 

@@ -35,7 +35,7 @@ struct SplashSettings {
 // frame's l0). Inconsistent arrays, a mask of another size, a non-finite value on a fluid
 // particle, a threshold outside (0, 1], a negative clearance or, with a clearance, a frame
 // without a positive l0 give invalid_argument, `out` empty.
-Status select_splash(const ParticleFrame& frame, const SplashSettings& settings, std::span<const uint8_t> in_body,
-                     std::vector<SplashParticle>& out);
+Status select_splash(const ParticleFrame& frame, const SplashSettings& settings,
+                     std::span<const uint8_t> in_body, std::vector<SplashParticle>& out);
 
 }  // namespace breakwave::bake
