@@ -10,7 +10,8 @@ target_link_libraries(breakwave_runtime PRIVATE PkgConfig::ZSTD)
 # The version macro is for this tree's tools and libraries only, not the installed package's users.
 target_compile_definitions(breakwave_runtime PUBLIC $<BUILD_INTERFACE:BREAKWAVE_VERSION="${PROJECT_VERSION}">)
 breakwave_warnings(breakwave_runtime)
-# The runtime's internal headers (runtime/src), for white-box tests only: not installed.
+# The runtime's internal headers (runtime/src), for white-box tests and the bake's use of the
+# file helpers (asset_file_io.hpp): not installed.
 add_library(breakwave_runtime_internals INTERFACE)
 target_include_directories(breakwave_runtime_internals INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(breakwave_runtime_internals INTERFACE breakwave_runtime)

@@ -1,6 +1,8 @@
 // Whole-file reading and atomic writing for assets (POSIX).
 #pragma once
 
+#include <sys/types.h>
+
 #include <cstddef>
 #include <span>
 #include <string>
@@ -11,6 +13,10 @@
 namespace breakwave::asset_format {
 
 inline constexpr uint64_t kMaxFileBytes = uint64_t(4) << 30;
+
+// What a stat mode that is not a regular file names, for "PATH: not a regular file (a FIFO)"
+// ("a directory", "a character device", ...). The bake's scene reader says it the same way.
+std::string file_kind(mode_t mode);
 
 // Reads a regular file of at most kMaxFileBytes; io_error naming the path otherwise.
 Status read_whole_file(const std::string& path, std::vector<std::byte>& out);

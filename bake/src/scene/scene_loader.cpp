@@ -13,6 +13,7 @@
 #include <set>
 #include <sstream>
 
+#include "asset_file_io.hpp"  // the runtime's file_kind (runtime/src, not installed)
 #include "breakwave/bake/output/printable.hpp"
 #include "breakwave/bake/scene.hpp"
 
@@ -21,15 +22,6 @@ namespace {
 
 constexpr std::string_view kOverrideSource = "--set";
 constexpr std::size_t kMaxNameLength = 64;
-
-std::string file_kind(mode_t mode) {
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a plain file";
-}
 
 // [scene] name becomes NAME_000000.csv, NAME.pvd in `simulate --out`: no '/', no '..', no
 // control or shell-special characters, nothing hidden.
@@ -423,7 +415,8 @@ Result<std::string> read_scene_text(const std::string& path) {
     return Status(StatusCode::io_error,
                   path + ": cannot stat the scene file: " + std::strerror(errno));
   if (!S_ISREG(st.st_mode))
-    return Status(StatusCode::io_error, path + ": not a regular file (" + file_kind(st.st_mode) +
+    return Status(StatusCode::io_error, path + ": not a regular file (" +
+                                            asset_format::file_kind(st.st_mode) +
                                             "); a scene is a TOML file");
   const auto too_large = [&](std::uint64_t bytes) {
     return Status(StatusCode::invalid_argument, path + ": " + std::to_string(bytes) +
