@@ -1,11 +1,12 @@
 // breakwave-bake info FILE.bwave: validates an asset (a full load) and prints its metadata
 // and layout. Exit 0 for a valid asset; otherwise one line on stderr with the reason.
 #include <algorithm>
+#include <cstddef>
 #include <cstdio>
-#include <fstream>
-#include <iterator>
 #include <string>
+#include <vector>
 
+#include "asset_file_io.hpp"  // the runtime's read_whole_file (runtime/src, not installed)
 #include "breakwave/asset.hpp"
 #include "breakwave/bake/output/printable.hpp"
 #include "commands.hpp"
@@ -82,12 +83,14 @@ void print_asset(const Asset& a, const AssetFileLayout& l) {
 }
 
 int run_info(const std::string& path) {
-  Result<std::shared_ptr<const Asset>> asset = Asset::load_file(path);
+  // Read once (as Asset::load_file does, with its checks: a regular file, the magic before a
+  // large allocation), then parse and describe the same bytes.
+  std::vector<std::byte> bytes;
+  if (Status s = asset_format::read_whole_file(path, bytes); !s.ok()) return fail(s.message());
+  Result<std::shared_ptr<const Asset>> asset = Asset::load_memory(bytes, path);
   if (!asset) return fail(asset.status().message());
-  std::ifstream in(path, std::ios::binary);
-  const std::string raw{std::istreambuf_iterator<char>(in), {}};
-  Result<AssetFileLayout> layout = describe_asset_file(std::as_bytes(std::span(raw)), path);
-  if (!layout) return fail(layout.status().message());  // the file changed under us
+  Result<AssetFileLayout> layout = describe_asset_file(bytes, path);
+  if (!layout) return fail(layout.status().message());
   print_asset(*asset.value(), layout.value());
   return 0;
 }
