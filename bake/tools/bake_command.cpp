@@ -10,14 +10,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <new>
 #include <string>
-#include <vector>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
+#include "bake_setup.hpp"
 #include "breakwave/bake/bake_job.hpp"
 #include "breakwave/bake/output/printable.hpp"
 #include "commands.hpp"
@@ -31,12 +26,8 @@ static_assert(std::atomic<bool>::is_always_lock_free);
 extern "C" void on_sigint(int) { g_interrupted.store(true, std::memory_order_relaxed); }
 
 struct BakeOptions {
-  std::string scene, out, preset = "default", outline = "quadratic";
-  std::vector<std::string> overrides;
-  double min_periods = 2, max_periods = 4;
-  int threads = 0;
-  uint32_t seam_blend = bake::BakeSettings{}.seam_blend_frames;
-  std::uint64_t max_memory = bake::kDefaultMaxMemory;
+  BakeJobOptions job;
+  std::string out;
   bool quiet = false;
 };
 
@@ -144,29 +135,12 @@ void print_summary(const bake::BakeReport& r, const AssetData& asset, size_t ass
 }
 
 int run_bake_command(const BakeOptions& o) {
-#ifdef _OPENMP
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-#endif
   auto fail = [](const std::string& what) {
     std::fprintf(stderr, "breakwave-bake bake: %s\n", bake::printable(what).c_str());
     return 1;
   };
-  auto preset = bake::parse_preset(o.preset);
-  if (!preset.ok()) return fail(preset.status().message());
-  bake::BakeSettings settings;
-  auto scene =
-      bake::load_baked_scene(o.scene, preset.value(), o.overrides, &settings.bake_settings);
-  if (!scene.ok()) return fail(scene.status().message());
-  for (const std::string& note : scene.value().notes) std::fprintf(stderr, "%s\n", note.c_str());
-  if (Status s = bake::check_cost(scene.value(), o.max_memory); !s.ok())
-    return fail(s.message() + "; " + o.out + " not written");
-  // grid: the paper's border on grid points; bilinear/quadratic: sub-cell refinement.
-  settings.outline.refine = o.outline != "grid";
-  settings.outline.splat =
-      o.outline == "bilinear" ? bake::OutlineSplat::bilinear : bake::OutlineSplat::quadratic;
-  settings.loop.min_periods = o.min_periods;
-  settings.loop.max_periods = o.max_periods;
-  settings.seam_blend_frames = o.seam_blend;
+  Result<BakeJob> job = prepare_bake_job(o.job, o.out);
+  if (!job.ok()) return fail(job.status().message());
 
   g_interrupted.store(false);
   struct sigaction action = {};
@@ -175,25 +149,11 @@ int run_bake_command(const BakeOptions& o) {
   struct sigaction previous = {};
   sigaction(SIGINT, &action, &previous);
   ProgressPrinter printer(o.quiet);
-  Result<bake::BakeOutput> baked = Status(StatusCode::internal, "not run");
-  try {
-    baked = bake::run_bake(
-        scene.value(), settings, [&](const bake::BakeProgress& p) { printer(p); }, &g_interrupted);
-  } catch (const std::bad_alloc&) {
-    baked =
-        Status(StatusCode::out_of_memory,
-               o.scene + ": out of memory baking scene " + scene.value().name + " (estimated " +
-                   std::to_string(bake::estimate_cost(scene.value()).particles()) + " particles)");
-  }
+  Result<bake::BakeOutput> baked = run_bake_job(
+      job.value(), o.job, [&](const bake::BakeProgress& p) { printer(p); }, &g_interrupted);
   printer.end_line();
   sigaction(SIGINT, &previous, nullptr);
-  if (!baked.ok()) {
-    const Status& st = baked.status();
-    const bool memory =
-        st.code() == StatusCode::out_of_memory && st.message().find(o.scene) == std::string::npos;
-    return fail((memory ? o.scene + ": scene " + scene.value().name + ": " : "") + st.message() +
-                "; " + o.out + " not written");
-  }
+  if (!baked.ok()) return fail(baked.status().message() + "; " + o.out + " not written");
 
   const auto t0 = std::chrono::steady_clock::now();
   // Encoded once, by the atomic writer; the summary reads the size back from the file.
@@ -214,28 +174,8 @@ void add_bake_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<BakeOptions>();
   CLI::App* cmd = app.add_subcommand(
       "bake", "Simulate a scene and bake its loop segment into a .bwave wave asset");
-  cmd->add_option("scene", opts->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  add_bake_job_options(*cmd, opts->job, "time.end=20");
   cmd->add_option("-o,--out", opts->out, "Output asset (.bwave); written atomically")->required();
-  cmd->add_option("--preset", opts->preset, "Resolution: draft (l0 x 2), default, fine (l0 / 2)")
-      ->check(CLI::IsMember({"draft", "default", "fine"}));
-  cmd->add_option("--set", opts->overrides,
-                  "Override a scene key, e.g. --set time.end=20 (repeatable)");
-  cmd->add_option("--min-periods", opts->min_periods, "Shortest loop segment, in wave periods")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--max-periods", opts->max_periods,
-                  "Longest loop segment, in wave periods (0: no limit)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option(
-      "--seam-blend", opts->seam_blend,
-      "Stored frames crossfaded into the frames before the loop's start, so the wrap does not jump "
-      "(0: none; at most the frames recorded before the loop)");
-  cmd->add_option("--outline", opts->outline,
-                  "Outline border: grid (the paper's, on grid points), bilinear or quadratic "
-                  "(sub-cell refined)")
-      ->check(CLI::IsMember({"grid", "bilinear", "quadratic"}));
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (0 = default)")
-      ->check(CLI::NonNegativeNumber);
-  add_max_memory_option(*cmd, opts->max_memory);
   cmd->add_flag("--quiet", opts->quiet, "No progress output");
   cmd->callback([opts, &exit_code] { exit_code = run_bake_command(*opts); });
 }

@@ -16,21 +16,18 @@
 #include <string>
 #include <vector>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
+#include "bake_setup.hpp"
 #include "breakwave/bake/bake_job.hpp"
+#include "breakwave/bake/output/printable.hpp"
 #include "commands.hpp"
 
 namespace breakwave::bake_cli {
 namespace {
 
 struct MeasureOptions {
-  std::string scene, json, out, preset = "default";
-  std::vector<std::string> overrides;
+  BakeJobOptions job;
+  std::string json, out;
   double station_dx = 0.02;  // [m], the same for every preset so stations line up
-  int threads = 0;
 };
 
 std::string load_average() {
@@ -62,21 +59,14 @@ float top_at(const std::vector<Vec2f>& outline, float x) {
 }
 
 int run_measure_command(const MeasureOptions& o) {
-#ifdef _OPENMP
-  if (o.threads > 0) omp_set_num_threads(o.threads);
-#endif
   auto fail = [](const std::string& what) {
-    std::fprintf(stderr, "breakwave-bake measure: %s\n", what.c_str());
+    std::fprintf(stderr, "breakwave-bake measure: %s\n", bake::printable(what).c_str());
     return 1;
   };
-  auto preset = bake::parse_preset(o.preset);
-  if (!preset.ok()) return fail(preset.status().message());
-  bake::BakeSettings settings;
-  auto scene =
-      bake::load_baked_scene(o.scene, preset.value(), o.overrides, &settings.bake_settings);
-  if (!scene.ok()) return fail(scene.status().message());
+  Result<BakeJob> job = prepare_bake_job(o.job, o.json);
+  if (!job.ok()) return fail(job.status().message());
   const std::string load_before = load_average();
-  auto baked = bake::run_bake(scene.value(), settings);
+  Result<bake::BakeOutput> baked = run_bake_job(job.value(), o.job);
   if (!baked.ok()) return fail(baked.status().message() + "; " + o.json + " not written");
   const std::string load_after = load_average();
   rusage usage{};
@@ -86,7 +76,7 @@ int run_measure_command(const MeasureOptions& o) {
   if (!o.out.empty())
     if (Status s = write_asset_file(b.asset, o.out); !s.ok()) return fail(s.message());
 
-  const bake::Scene& sc = scene.value();
+  const bake::Scene& sc = job.value().scene;
   const int stations = static_cast<int>(std::floor(sc.tank.width / o.station_dx));
   std::vector<double> eta_max(size_t(stations), NAN), eta_min(size_t(stations), NAN);
   bake::OverturnSettings pocket;  // as run_bake counts overturning frames
@@ -121,8 +111,8 @@ int run_measure_command(const MeasureOptions& o) {
   };
   const AssetMetadata& m = b.asset.meta;
   std::ostringstream j;
-  j << "{\n  \"scene\": \"" << sc.name << "\",\n  \"scene_file\": \"" << o.scene
-    << "\",\n  \"preset\": \"" << o.preset << "\",\n  \"l0\": " << num(sc.solver.l0)
+  j << "{\n  \"scene\": \"" << sc.name << "\",\n  \"scene_file\": \"" << o.job.scene
+    << "\",\n  \"preset\": \"" << o.job.preset << "\",\n  \"l0\": " << num(sc.solver.l0)
     << ",\n  \"particles\": " << r.particles << ",\n  \"fluid_particles\": " << r.fluid_particles
     << ",\n  \"escaped\": " << r.escaped << ",\n  \"steps\": " << r.steps
     << ",\n  \"simulated_time\": " << num(r.simulated_time)
@@ -165,9 +155,10 @@ int run_measure_command(const MeasureOptions& o) {
       "%s (%s, l0 = %.4g m): %zu particles, %lld steps, %.1f s (simulation %.1f s), peak %.0f MiB, "
       "load %s -> %s; "
       "%zu of %zu frames overturn -> %s\n",
-      sc.name.c_str(), o.preset.c_str(), sc.solver.l0, r.particles, static_cast<long long>(r.steps),
-      r.timings.total, r.timings.simulate, double(usage.ru_maxrss) / 1024.0, load_before.c_str(),
-      load_after.c_str(), r.frames_overturning, r.frames_recorded, o.json.c_str());
+      sc.name.c_str(), o.job.preset.c_str(), sc.solver.l0, r.particles,
+      static_cast<long long>(r.steps), r.timings.total, r.timings.simulate,
+      double(usage.ru_maxrss) / 1024.0, load_before.c_str(), load_after.c_str(),
+      r.frames_overturning, r.frames_recorded, o.json.c_str());
   return 0;
 }
 
@@ -177,17 +168,11 @@ void add_measure_command(CLI::App& app, int& exit_code) {
   auto opts = std::make_shared<MeasureOptions>();
   CLI::App* cmd = app.add_subcommand(
       "measure", "Bake a scene and write the convergence study's measurements (JSON)");
-  cmd->add_option("scene", opts->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  add_bake_job_options(*cmd, opts->job, "physics.l0=0.014");
   cmd->add_option("--json", opts->json, "Measurements (JSON); written atomically")->required();
   cmd->add_option("-o,--out", opts->out, "Also write the asset (.bwave)");
-  cmd->add_option("--preset", opts->preset, "Resolution: draft (l0 x 2), default, fine (l0 / 2)")
-      ->check(CLI::IsMember({"draft", "default", "fine"}));
-  cmd->add_option("--set", opts->overrides,
-                  "Override a scene key, e.g. --set physics.l0=0.014 (repeatable)");
   cmd->add_option("--station-dx", opts->station_dx, "Spacing of the surface stations [m]")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--threads", opts->threads, "OpenMP threads (0 = default)")
-      ->check(CLI::NonNegativeNumber);
   cmd->callback([opts, &exit_code] { exit_code = run_measure_command(*opts); });
 }
 

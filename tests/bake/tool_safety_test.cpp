@@ -214,6 +214,19 @@ TEST_F(ToolSafety, SceneOverTheMemoryLimitIsRefusedBeforeAllocating) {
   r = run({"bake", kDamBreak, "-o", (dir_ / "x.bwave").string(), "--set", "physics.l0=3e-4"});
   expect_refused(r, "over the limit of 4096 MiB");
   EXPECT_LT(r.max_rss_kib, 256 * 1024);
+  // measure shares bake's set-up: the same refusal, and the scene's notes before it (the
+  // dam's x = [0, 0.25] snaps to the lattice at this l0).
+  const fs::path json = dir_ / "m.json";
+  r = run({"measure", kDamBreak, "--json", json.string(), "--set", "physics.l0=3e-4"});
+  expect_refused(r, "over the limit of 4096 MiB (--max-memory); raise physics.l0 or the limit; " +
+                        json.string() + " not written");
+  EXPECT_NE(r.output.find("dambreak.toml:38: note: fluid[0].x = [0, 0.25] fills"),
+            std::string::npos)
+      << r.output;
+  EXPECT_LT(r.max_rss_kib, 256 * 1024);
+  r = run({"measure", kDamBreak, "--json", json.string(), "--max-memory", "1M"});
+  expect_refused(r, "about 8 MiB, over the limit of 1 MiB");
+  EXPECT_FALSE(fs::exists(json));
   // The shipped scene needs 8 MiB: under a 100M limit, over a 1M one.
   r = run({"simulate", kDamBreak, "--out", out.string(), "--max-memory", "1M", "--set",
            "time.end=0.002"});
