@@ -3,51 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <sstream>
 
 namespace breakwave::engine {
-namespace {
-
-// The top of the [[fluid]] boxes in a bake-settings TOML text, or nothing. Reads only the
-// `y = [lo, hi]` lines of [[fluid]] tables (the form the scene files use).
-std::optional<float> fluid_top(const std::string& toml) {
-  std::istringstream in(toml);
-  std::string line;
-  bool in_fluid = false;
-  std::optional<float> top;
-  while (std::getline(in, line)) {
-    const size_t first = line.find_first_not_of(" \t");
-    if (first == std::string::npos || line[first] == '#') continue;
-    if (line[first] == '[') {
-      in_fluid = line.compare(first, 9, "[[fluid]]") == 0;
-      continue;
-    }
-    if (!in_fluid || line.compare(first, 1, "y") != 0) continue;
-    const size_t open = line.find('['), comma = line.find(',', open);
-    if (open == std::string::npos || comma == std::string::npos) continue;
-    char* end = nullptr;
-    const float hi = std::strtof(line.c_str() + comma + 1, &end);
-    if (end == line.c_str() + comma + 1 || !std::isfinite(hi)) continue;
-    top = top ? std::max(*top, hi) : hi;
-  }
-  return top;
-}
-
-}  // namespace
-
-float still_water_level(const Asset& asset) {
-  if (std::optional<float> top = fluid_top(asset.metadata().bake_settings)) return *top;
-  double sum = 0.0;
-  uint32_t n = 0;
-  for (size_t f = 0; f < asset.frame_count(); ++f) {
-    const FrameView frame = asset.frame(f);
-    if (frame.outline.empty()) continue;
-    sum += frame.outline.front().y;
-    ++n;
-  }
-  return n > 0 ? static_cast<float>(sum / n) : 0.0f;
-}
 
 Overturn overturn_moment(const Asset& asset) {
   Overturn best;
@@ -91,7 +48,7 @@ float shoreline_x(const Asset& asset, float still) {
 WaveLandmarks wave_landmarks(const Asset& asset, float scale, const FrameGeometry& whole) {
   WaveLandmarks w;
   (void)geometry_bounds(whole, w.lo, w.hi);  // the unit box when empty
-  const float still = still_water_level(asset);
+  const auto still = static_cast<float>(asset.metadata().still_water_level);
   const auto height = static_cast<float>(asset.metadata().wave_height);
   w.still_water_y = still * scale;
   w.break_x = overturn_moment(asset).x * scale;

@@ -8,23 +8,20 @@
 namespace breakwave::engine {
 namespace {
 
-std::shared_ptr<const Asset> asset_with(const std::string& bake_settings) {
+// The still water is the level the asset's metadata stores (format 2.0), at world scale;
+// the bake-settings text is not read, whatever its fluid boxes say.
+TEST(HeroViews, StillWaterIsTheMetadataLevelAtWorldScale) {
   AssetData data = synthetic_asset(SyntheticWave{});
-  data.meta.bake_settings = bake_settings;
-  return Asset::from_data(std::move(data)).value();
-}
-
-TEST(HeroViews, StillWaterFromTheFluidBoxes) {
-  const auto a = asset_with(
-      "[tank]\nwidth = 3\n# y = [9, 9] in a comment\n[[fluid]]\nx = [0, 3]\ny = [0.0, 0.3]\n"
-      "[[fluid]]\nx = [1, 2]\ny = [0.0, 0.25]  # lower box\n[wavemaker]\ny = [0, 7]\n");
-  EXPECT_FLOAT_EQ(still_water_level(*a), 0.3f);
-}
-
-TEST(HeroViews, StillWaterWithoutSettingsIsTheMeanOffshoreHeight) {
-  // The synthetic surface rests at y = 0 and rises 0.15 m at its crests.
-  const auto a = asset_with("");
-  EXPECT_NEAR(still_water_level(*a), 0.0f, 0.02f);
+  data.meta.still_water_level = 0.05;
+  data.meta.bake_settings = "[[fluid]]\nx = [0, 3]\ny = [0.0, 0.3]\n";
+  const auto a = Asset::from_data(std::move(data)).value();
+  const FrameGeometry whole;  // the unit box: only the asset's landmarks matter here
+  const WaveLandmarks w = wave_landmarks(*a, 2.0f, whole);
+  EXPECT_FLOAT_EQ(w.still_water_y, 0.1f);
+  // The shoreline is where the beach rises through that level, shoreward of y = 0's.
+  EXPECT_FLOAT_EQ(w.shore_x, 2.0f * shoreline_x(*a, 0.05f));
+  EXPECT_GT(shoreline_x(*a, 0.05f), shoreline_x(*a, 0.0f));
+  EXPECT_FLOAT_EQ(world_ground(*a, 2.0f, w).still_water_y, 0.1f);
 }
 
 TEST(HeroViews, PresetsLookAtTheWave) {

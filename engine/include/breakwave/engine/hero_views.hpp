@@ -1,5 +1,5 @@
-// Where to look at a wave: landmarks read from the asset (the still-water level, the
-// breaking point and the moment the crest overturns most) and the hero camera presets
+// Where to look at a wave: landmarks read from the asset (the still-water level of its
+// metadata, the breaking point and the moment the crest overturns most) and the hero camera presets
 // built on them (breakwave-play / breakwave-bench --camera, scripts/contact-sheet.sh).
 #pragma once
 
@@ -13,13 +13,6 @@
 #include "breakwave/frame_geometry.hpp"
 
 namespace breakwave::engine {
-
-// The still-water level [m, asset units]: the top of the bake's fluid boxes, read from the
-// bake-settings TOML in the metadata ([[fluid]] y = [lo, hi]); without one (the synthetic
-// asset), the mean height of the outlines' offshore end over the segment, where the wave
-// has not yet shoaled and rises as far above still water as it falls below.
-// (A stand-in until the asset's metadata carries the level itself.)
-float still_water_level(const Asset& asset);
 
 // The stored frame where an outline runs back against the wave's travel the farthest (the
 // lip of the plunging crest), and where: x of the lip's tip [m, asset units]. When no
