@@ -7,7 +7,7 @@ namespace breakwave::tools {
 
 void add_source_options(CLI::App& app, SourceOptions& o, int max_lines) {
   o.decimation_tolerance = kDefaultDecimation;
-  o.thinning_distance = kAutoThinning;
+  o.thinning_distance.reset();
   app.add_option("asset", o.asset_path, "wave asset (.bwave)");
   app.add_flag("--synthetic", o.synthetic,
                "play the engine's small procedural asset instead of a file");
@@ -22,7 +22,11 @@ void add_source_options(CLI::App& app, SourceOptions& o, int max_lines) {
              "0 = off (default: 1.25 x the opening camera distance)")
           ->check(CLI::NonNegativeNumber);
   app.add_flag_callback(
-         "--full-quality", [&o] { o.decimation_tolerance = o.thinning_distance = 0.0f; },
+         "--full-quality",
+         [&o] {
+           o.decimation_tolerance = 0.0f;
+           o.thinning_distance = 0.0f;
+         },
          "no LOD: every line, every outline vertex (--decimate 0 --thin-distance 0)")
       ->excludes(decimate)
       ->excludes(thin);

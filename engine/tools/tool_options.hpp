@@ -18,10 +18,10 @@ namespace breakwave::tools {
 // line's lip). --full-quality turns both off.
 constexpr float kDefaultDecimation = 0.002f;       // [m] asset units
 constexpr float kAutoThinningPerDistance = 1.25f;  // thinning distance / opening camera distance
-constexpr float kAutoThinning = -1.0f;  // SourceOptions::thinning_distance: resolve later
 
 // Registers ASSET, --synthetic, --decimate, --thin-distance, --full-quality, --lines
-// (1..max_lines), --seed, --scale, and sets the default LOD above in `options`.
+// (1..max_lines), --seed, --scale, and sets the default LOD above in `options` (the
+// thinning distance left unset: open_session resolves it from the opening view).
 void add_source_options(CLI::App& app, SourceOptions& options, int max_lines);
 
 // Checks what CLI11 cannot: exactly one of ASSET and --synthetic. Prints "TOOL: ..." and

@@ -66,7 +66,7 @@ Result<std::unique_ptr<Session>> open_session(const SourceOptions& source,
   // view of one asset builds the same surface for the same time.
   const engine::OrbitCamera overview =
       engine::hero_camera(engine::HeroView::overview, s->landmarks);
-  if (s->wave->thinning_distance() < 0.0f) {
+  if (!s->wave->thinning_resolved()) {
     if (Status st = s->wave->set_lod(s->wave->decimation_tolerance(),
                                      kAutoThinningPerDistance * overview.distance);
         !st.ok())

@@ -1,8 +1,6 @@
 // Where the tools get their frames: a baked asset or the engine's synthetic one.
 #include "wave_source.hpp"
 
-#include <algorithm>
-
 #include "breakwave/engine/synthetic_wave.hpp"
 
 namespace breakwave::tools {
@@ -32,8 +30,7 @@ Status WaveSource::set_lines(uint32_t lines) {
   settings.lines = lines;
   settings.world_scale = options_.world_scale;
   settings.lod.decimation_tolerance = options_.decimation_tolerance;
-  settings.lod.thinning_distance =
-      std::max(options_.thinning_distance, 0.0f);  // < 0: not resolved yet
+  settings.lod.thinning_distance = thinning_distance();
   Result<WaveInstancePtr> instance = WaveInstance::create(asset_, settings);
   if (!instance) return instance.status();
   // The crest ends and the paddle side blend to still water, so the wave meets the engine's
@@ -49,15 +46,11 @@ Status WaveSource::set_lines(uint32_t lines) {
   return Status::Ok();
 }
 
-}  // namespace breakwave::tools
-
-namespace breakwave::tools {
-
 Status WaveSource::set_lod(float decimation_tolerance, float thinning_distance) {
   // Between frames, without re-creating the instance (playback time goes on).
   LodSettings lod = instance_->settings().lod;
   lod.decimation_tolerance = decimation_tolerance;
-  lod.thinning_distance = std::max(thinning_distance, 0.0f);  // < 0: not resolved yet
+  lod.thinning_distance = thinning_distance;
   if (Status s = instance_->set_lod(lod); !s.ok()) return s;
   options_.decimation_tolerance = decimation_tolerance;
   options_.thinning_distance = thinning_distance;

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,10 +22,10 @@ struct SourceOptions {
   uint64_t seed = 1;
   float world_scale = 0.0f;  // lambda; 0 = game scale: the breaker kGameWaveHeight high
   // Runtime LOD knobs (LodSettings); 0 = off. The tools' defaults (tool_options.hpp) are
-  // on; a negative thinning distance means "not chosen yet" and builds without thinning
-  // until resolve_auto_lod() sets it from the opening view.
+  // on. No thinning distance: the tools' automatic one, which open_session sets from the
+  // opening view (WaveSource builds without thinning until then).
   float decimation_tolerance = 0.0f;
-  float thinning_distance = 0.0f;
+  std::optional<float> thinning_distance;
 };
 
 // The default world scale makes the asset's wave this high [m]: a game-scale breaker
@@ -41,11 +42,12 @@ class WaveSource {
   // still water; time restarts.
   Status set_lines(uint32_t lines);
   uint32_t lines() const { return options_.lines; }
-  // Changes the LOD knobs between frames (WaveInstance::set_lod; thinning < 0 = none yet);
-  // playback time goes on.
+  // Changes the LOD knobs between frames (WaveInstance::set_lod); playback time goes on.
   Status set_lod(float decimation_tolerance, float thinning_distance);
   float decimation_tolerance() const { return options_.decimation_tolerance; }
-  float thinning_distance() const { return options_.thinning_distance; }
+  // [m]; 0 = off, also while the automatic distance is not resolved yet.
+  float thinning_distance() const { return options_.thinning_distance.value_or(0.0f); }
+  bool thinning_resolved() const { return options_.thinning_distance.has_value(); }
 
   const Asset& asset() const { return *asset_; }
   float world_scale() const { return options_.world_scale; }
