@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cinttypes>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <memory>
@@ -125,11 +126,11 @@ Status play(const Options& o, tools::Session& s, engine::Renderer* renderer, Run
     }
     const auto frame_start = Clock::now();
     auto t = Clock::now();
-    if (Status st = s.wave->advance(1.0 / o.rate); !st.ok())
+    if (Status st = tools::advance(s, 1.0 / o.rate); !st.ok())
       return Status(st.code(), "advance: " + st.message());
     const double advance_ms = ms_since(t);
     t = Clock::now();
-    if (Status st = s.wave->build(view, s.geometry); !st.ok())
+    if (Status st = tools::build(s, view); !st.ok())
       return Status(st.code(), "build: " + st.message());
     const double build_ms = ms_since(t);
     engine::RenderTimings rt;
@@ -178,6 +179,14 @@ void print_table(const Options& o, const tools::Session& s, const Run& run, cons
               o.lean ? ", lean water" : "");
   std::printf("  world scale %g, camera %s, start time %.3f s\n", wave.world_scale(),
               o.view.camera.c_str(), s.start_time);
+  if (s.coast) {  // the last frame's build of each wave, and where the buoy rides
+    const tools::CoastScene& c = *s.coast;
+    std::printf(
+        "  scene coast: %zu waves, %zu + %zu triangles, buoy at (%.2f, %.2f, %.2f) m, "
+        "still water %.2f m, tilt %.1f deg\n",
+        c.waves.size(), c.parts[0].indices.size() / 3, c.parts[1].indices.size() / 3, c.buoy_x,
+        c.buoy_y, c.buoy_z, c.still_water, std::acos(std::min(1.0f, c.buoy_up[1])) * 57.29578f);
+  }
   std::printf("  LOD: decimation %g m, thinning from %g m%s\n", wave.decimation_tolerance(),
               wave.thinning_distance(),
               wave.decimation_tolerance() == 0.0f && wave.thinning_distance() == 0.0f
@@ -209,7 +218,8 @@ Status write_json(const Options& o, const tools::Session& s, const Run& run) {
       << ",\n  \"lean\": " << (o.lean ? "true" : "false") << ",\n";
   out << "  \"world_scale\": " << wave.world_scale() << ",\n  \"camera\": \""
       << json_escape(o.view.camera) << "\",\n";
-  out << "  \"start_time_s\": " << s.start_time << ",\n";
+  out << "  \"start_time_s\": " << s.start_time << ",\n  \"scene\": \""
+      << json_escape(o.source.scene) << "\",\n";
   out << "  \"decimation_m\": " << wave.decimation_tolerance()
       << ",\n  \"thinning_m\": " << wave.thinning_distance() << ",\n";
   out << "  \"frames\": " << o.frames << ",\n  \"warmup\": " << o.warmup << ",\n";

@@ -37,7 +37,8 @@ struct PlayState {
 // Applies one input event to the camera, the renderer's toggles and the play state.
 // (The window size is polled each frame, so resizes need no event here.)
 void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::RenderToggles& rs,
-                  PlayState& st, tools::WaveSource& wave, bool& lines_changed) {
+                  PlayState& st, tools::Session& world, bool& lines_changed) {
+  tools::WaveSource& wave = *world.wave;
   switch (e.type) {
     case SDL_QUIT:
       st.running = false;
@@ -106,14 +107,14 @@ void handle_event(const SDL_Event& e, engine::OrbitCamera& camera, engine::Rende
           const float next = wave.decimation_tolerance() <= 0.0f    ? 0.002f
                              : wave.decimation_tolerance() < 0.004f ? 0.005f
                                                                     : 0.0f;
-          (void)wave.set_lod(next, wave.thinning_distance());
+          (void)tools::set_lod(world, next, wave.thinning_distance());
           break;
         }
         case SDLK_t:  // LOD: thinning off, or on as the default picks it for the current camera
-          (void)wave.set_lod(wave.decimation_tolerance(),
-                             wave.thinning_distance() > 0.0f
-                                 ? 0.0f
-                                 : tools::kAutoThinningPerDistance * camera.distance);
+          (void)tools::set_lod(world, wave.decimation_tolerance(),
+                               wave.thinning_distance() > 0.0f
+                                   ? 0.0f
+                                   : tools::kAutoThinningPerDistance * camera.distance);
           break;
         case SDLK_r:
           rs.refraction = !rs.refraction;
@@ -163,6 +164,9 @@ int main(int argc, char** argv) {
   tools::add_source_options(app, source_options, 4096);
   tools::add_view_options(app, view_options);
   CLI11_PARSE(app, argc, argv);
+  // The coast has only the overview (the hero views stand in the flume's frame).
+  if (source_options.scene == "coast" && app.count("--camera") == 0)
+    view_options.camera = "overview";
   engine::keep_freed_memory_for_reuse();  // llvmpipe allocates per draw; see the header
 
   int width = 0, height = 0;
@@ -180,7 +184,7 @@ int main(int argc, char** argv) {
   }
   tools::Session& world = *session.value();
   tools::WaveSource& wave = *world.wave;
-  FrameGeometry& geometry = world.geometry;
+  const FrameGeometry& geometry = world.geometry;
   engine::OrbitCamera camera = world.camera;
 
   engine::WindowSettings ws;
@@ -206,7 +210,8 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "breakwave-play: ground: %s\n", st.message().c_str());
     return 1;
   }
-  std::printf("breakwave-play: %s, %s, world scale %g\n", wave.description().c_str(),
+  std::printf("breakwave-play: %s%s, %s, world scale %g\n", wave.description().c_str(),
+              world.coast ? ", coast scene (two waves and a buoy)" : "",
               engine::gl_description().c_str(), wave.world_scale());
 
   PlayState st;
@@ -218,7 +223,7 @@ int main(int argc, char** argv) {
     const auto start = Clock::now();
     SDL_Event e;
     bool lines_changed = false;
-    while (SDL_PollEvent(&e)) handle_event(e, camera, renderer.toggles(), st, wave, lines_changed);
+    while (SDL_PollEvent(&e)) handle_event(e, camera, renderer.toggles(), st, world, lines_changed);
     if (lines_changed && tools::reframe(world).ok() &&
         !world.empty)  // a new instance spans another z range
       (void)tools::place_world(renderer, world);
@@ -226,14 +231,14 @@ int main(int argc, char** argv) {
     if (dw != renderer.settings().width || dh != renderer.settings().height)
       (void)renderer.resize(dw, dh);
     if (!st.paused || st.step) {
-      if (Status s = wave.advance(1.0 / 60.0); !s.ok()) {
+      if (Status s = tools::advance(world, 1.0 / 60.0); !s.ok()) {
         std::fprintf(stderr, "breakwave-play: advance: %s\n", s.message().c_str());
         return 1;
       }
       st.step = false;
     }
     const float aspect = static_cast<float>(dw) / static_cast<float>(std::max(dh, 1));
-    if (Status s = wave.build(engine::make_view(camera, aspect, true), geometry); !s.ok()) {
+    if (Status s = tools::build(world, engine::make_view(camera, aspect, true)); !s.ok()) {
       std::fprintf(stderr, "breakwave-play: build: %s\n", s.message().c_str());
       return 1;
     }

@@ -32,6 +32,11 @@ void add_source_options(CLI::App& app, SourceOptions& o, int max_lines) {
       ->excludes(thin);
   app.add_option("--lines", o.lines, "parallel 2D lines along z")->check(CLI::Range(1, max_lines));
   app.add_option("--seed", o.seed, "instance seed");
+  app.add_option("--scene", o.scene,
+                 "flume: the wave in its own frame, on its beach (default); coast: the embedding "
+                 "example's bay, two waves (seeds SEED, SEED + 1) along a curve and a buoy riding "
+                 "them (no ground or ocean; the camera frames both waves)")
+      ->check(CLI::IsMember({"flume", "coast"}));
   app.add_option("--scale", o.world_scale,
                  "world scale lambda (Froude; default: game scale, the asset's wave 1.5 m high)")
       ->check(CLI::PositiveNumber);

@@ -20,7 +20,7 @@ constexpr float kDefaultDecimation = 0.002f;       // [m] asset units
 constexpr float kAutoThinningPerDistance = 1.25f;  // thinning distance / opening camera distance
 
 // Registers ASSET, --synthetic, --decimate, --thin-distance, --full-quality, --lines
-// (1..max_lines), --seed, --scale, and sets the default LOD above in `options` (the
+// (1..max_lines), --seed, --scale, --scene, and sets the default LOD above in `options` (the
 // thinning distance left unset: open_session resolves it from the opening view).
 void add_source_options(CLI::App& app, SourceOptions& options, int max_lines);
 

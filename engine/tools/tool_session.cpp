@@ -30,6 +30,27 @@ Status measure(Session& s) {
   return Status::Ok();
 }
 
+// The coast scene from the session's wave (its asset, lines, seed, scale and resolved LOD)
+// at playback time `seconds`.
+Status make_coast(Session& s, double seconds) {
+  const WaveSource& w = *s.wave;
+  Result<CoastScene> coast =
+      make_coast_scene(w.shared_asset(), w.settings(), coast_radius(w.asset(), w.world_scale()));
+  if (!coast) return coast.status();
+  s.coast = std::make_unique<CoastScene>(std::move(coast).value());
+  return seek_coast_scene(*s.coast, seconds);
+}
+
+// Both waves of the coast scene from above the bay's shore side, a little nearer than the
+// whole box's framing (which leaves two thirds of the picture empty around them).
+engine::OrbitCamera coast_camera(const CoastScene& c) {
+  engine::OrbitCamera camera =
+      engine::frame_bounds({c.bounds.lo[0], c.bounds.lo[1], c.bounds.lo[2]},
+                           {c.bounds.hi[0], c.bounds.hi[1], c.bounds.hi[2]});
+  camera.distance *= 0.8f;
+  return camera;
+}
+
 }  // namespace
 
 void add_view_options(CLI::App& app, ViewOptions& o) {
@@ -54,6 +75,15 @@ Result<std::unique_ptr<Session>> open_session(const SourceOptions& source,
   if (!hero)
     return Status(StatusCode::invalid_argument,
                   "--camera '" + view.camera + "' is not one of " + engine::hero_view_names());
+  const bool coast = source.scene == "coast";
+  if (source.scene != "flume" && !coast)
+    return Status(StatusCode::invalid_argument,
+                  "--scene '" + source.scene + "' is not one of flume|coast");
+  if (coast && *hero != engine::HeroView::overview)
+    return Status(StatusCode::invalid_argument,
+                  "--camera " + view.camera +
+                      ": the hero views stand in the flume's frame; --scene coast has overview "
+                      "only (both waves framed), with --yaw, --pitch, --distance, --target");
   glm::vec3 target{0.0f};
   if (!view.target.empty() && !parse_vec3(view.target, target))
     return Status(StatusCode::invalid_argument, "--target '" + view.target + "' is not X,Y,Z");
@@ -63,16 +93,20 @@ Result<std::unique_ptr<Session>> open_session(const SourceOptions& source,
   s->wave = std::move(wave.value());
   if (Status st = measure(*s); !st.ok()) return st;
   // The default LOD follows the opening (overview) view whatever the camera, so every
-  // view of one asset builds the same surface for the same time.
-  const engine::OrbitCamera overview =
-      engine::hero_camera(engine::HeroView::overview, s->landmarks);
+  // view of one asset builds the same surface for the same time; the coast's opening view
+  // is its framing of both waves.
+  engine::OrbitCamera overview = engine::hero_camera(engine::HeroView::overview, s->landmarks);
+  if (coast) {
+    if (Status st = make_coast(*s, 0.0); !st.ok()) return st;
+    overview = coast_camera(*s->coast);
+  }
   if (!s->wave->thinning_resolved()) {
-    if (Status st = s->wave->set_lod(s->wave->decimation_tolerance(),
-                                     kAutoThinningPerDistance * overview.distance);
+    if (Status st = set_lod(*s, s->wave->decimation_tolerance(),
+                            kAutoThinningPerDistance * overview.distance);
         !st.ok())
       return st;
   }
-  s->camera = engine::hero_camera(*hero, s->landmarks);
+  s->camera = coast ? overview : engine::hero_camera(*hero, s->landmarks);
   if (view.yaw) s->camera.yaw = *view.yaw;
   if (view.pitch) s->camera.pitch = *view.pitch;
   if (view.distance) {
@@ -95,13 +129,39 @@ Result<std::unique_ptr<Session>> open_session(const SourceOptions& source,
                     "--time '" + view.time + "' is not seconds >= 0 or 'overturn'");
     }
   }
-  if (Status st = seek(*s->wave, s->start_time); !st.ok()) return st;
+  if (s->coast) {
+    if (Status st = seek_coast_scene(*s->coast, s->start_time); !st.ok()) return st;
+  } else if (Status st = seek(*s->wave, s->start_time); !st.ok()) {
+    return st;
+  }
   return s;
 }
 
-Status reframe(Session& session) { return measure(session); }
+Status advance(Session& s, double seconds) {
+  return s.coast ? advance_coast_scene(*s.coast, seconds) : s.wave->advance(seconds);
+}
+
+Status build(Session& s, const View& view) {
+  return s.coast ? build_coast_scene(*s.coast, view, s.geometry) : s.wave->build(view, s.geometry);
+}
+
+Status set_lod(Session& s, float decimation_tolerance, float thinning_distance) {
+  if (Status st = s.wave->set_lod(decimation_tolerance, thinning_distance); !st.ok()) return st;
+  return s.coast ? set_coast_lod(*s.coast, s.wave->settings().lod) : Status::Ok();
+}
+
+Status reframe(Session& s) {
+  if (Status st = measure(s); !st.ok()) return st;
+  return s.coast ? make_coast(s, s.coast->waves[0]->time_seconds()) : Status::Ok();
+}
 
 Status place_world(engine::Renderer& renderer, const Session& s, bool surroundings) {
+  if (s.coast) {
+    engine::GroundDesc none;  // no profile, no surroundings: nothing drawn but the water
+    none.still_water_y = s.coast->still_water;
+    none.wave_height = s.coast->wave_height;
+    return renderer.set_ground(none);
+  }
   engine::GroundDesc ground =
       engine::world_ground(s.wave->asset(), s.wave->world_scale(), s.landmarks);
   ground.surroundings = surroundings;

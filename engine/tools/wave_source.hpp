@@ -21,6 +21,9 @@ struct SourceOptions {
   uint32_t lines = 256;
   uint64_t seed = 1;
   float world_scale = 0.0f;  // lambda; 0 = game scale: the breaker kGameWaveHeight high
+  // What is played: "flume" (the wave in its own frame) or "coast" (coast_scene.hpp: two
+  // waves along a bay and a buoy; open_session makes it).
+  std::string scene = "flume";
   // Runtime LOD knobs (LodSettings); 0 = off. The tools' defaults (tool_options.hpp) are
   // on. No thinning distance: the tools' automatic one, which open_session sets from the
   // opening view (WaveSource builds without thinning until then).
@@ -50,6 +53,9 @@ class WaveSource {
   bool thinning_resolved() const { return options_.thinning_distance.has_value(); }
 
   const Asset& asset() const { return *asset_; }
+  const std::shared_ptr<const Asset>& shared_asset() const { return asset_; }
+  // The instance's settings (lines, seed, scale, LOD), for scenes built from the same wave.
+  const WaveSettings& settings() const { return instance_->settings(); }
   float world_scale() const { return options_.world_scale; }
   const std::string& description() const { return description_; }
 

@@ -2,11 +2,14 @@
 # PNGs in golden/. On a mismatch the new image and a diff land in this build folder.
 if(TARGET breakwave_engine)
   breakwave_test(engine_image_test SOURCES image_test.cpp runtime_image_test.cpp hero_view_test.cpp gpu_buffer_test.cpp render_fixture.cpp
-                 LIBS breakwave::engine LABELS image TIMEOUT 300)
+                 coast_scene_test.cpp
+                 LIBS breakwave::engine breakwave_tool_support LABELS image TIMEOUT 300)
   target_compile_definitions(engine_image_test PRIVATE
     BREAKWAVE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     BREAKWAVE_IMAGE_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_include_directories(engine_image_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
+  # coast_scene_test: the tools' coast scene through the tools' set-up (engine/tools).
+  target_include_directories(engine_image_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/tools)
   breakwave_test(engine_unit_test SOURCES image_compare_test.cpp ground_mesh_test.cpp camera_test.cpp hero_views_test.cpp
                  LIBS breakwave::engine LABELS unit)
   target_include_directories(engine_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
@@ -65,7 +68,23 @@ if(TARGET breakwave-bench)
   add_test(NAME engine.bench.bad_time COMMAND ${CMAKE_COMMAND}
     "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--time;soon" "-DEXPECT=--time 'soon'"
     -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
+  # The coast scene (--scene coast): both waves built, the buoy riding them, a picture; the
+  # player shows it too; the flume's hero views are refused there.
+  add_test(NAME engine.bench.coast COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--scene;coast;--frames;4;--warmup;1;--lines;32;--size;320x180;--png;${out}/bench_coast.png"
+    "-DFILES=${out}/bench_coast.png"
+    "-DEXPECT=scene coast: 2 waves, [1-9][0-9]* \\+ [1-9][0-9]* triangles, buoy at"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+  add_test(NAME engine.play.coast COMMAND ${CMAKE_COMMAND} -E env SDL_VIDEODRIVER=offscreen
+    ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-play>;--synthetic;--scene;coast;--frames;3;--lines;16;--size;160x90;--screenshot;${out}/play_coast.png"
+    "-DFILES=${out}/play_coast.png" "-DEXPECT=coast scene \\(two waves and a buoy\\);3 frames"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_tool.cmake)
+  add_test(NAME engine.bench.coast_hero_view COMMAND ${CMAKE_COMMAND}
+    "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--scene;coast;--camera;crest"
+    "-DEXPECT=--scene coast has overview only" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_failure.cmake)
   set_tests_properties(engine.bench.surface_hash engine.bench.hero_views engine.bench.bad_camera engine.bench.bad_time
+    engine.bench.coast engine.play.coast engine.bench.coast_hero_view
     PROPERTIES LABELS integration TIMEOUT 120)
   set_tests_properties(engine.bench.synthetic engine.bench.no_render engine.play.offscreen engine.bench.default_lod
     engine.bench.full_quality engine.bench.given_lod engine.bench.full_quality_conflict

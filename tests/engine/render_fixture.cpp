@@ -55,13 +55,18 @@ Status RenderFixture::render(double t, Image& out) {
 }
 
 bool RenderFixture::project(const glm::vec3& world, int& column, int& row) const {
+  return test::project(camera, kWidth, kHeight, world, column, row);
+}
+
+bool project(const OrbitCamera& camera, int width, int height, const glm::vec3& world, int& column,
+             int& row) {
   const glm::vec4 clip =
-      camera.projection(float(kWidth) / float(kHeight)) * camera.view() * glm::vec4(world, 1.0f);
+      camera.projection(float(width) / float(height)) * camera.view() * glm::vec4(world, 1.0f);
   if (clip.w <= 0.0f) return false;
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-  column = static_cast<int>((ndc.x * 0.5f + 0.5f) * kWidth);
-  row = static_cast<int>((0.5f - ndc.y * 0.5f) * kHeight);
-  return column >= 0 && column < kWidth && row >= 0 && row < kHeight;
+  column = static_cast<int>((ndc.x * 0.5f + 0.5f) * float(width));
+  row = static_cast<int>((0.5f - ndc.y * 0.5f) * float(height));
+  return column >= 0 && column < width && row >= 0 && row < height;
 }
 
 std::string check_golden(const Image& image, const std::string& name, int threshold,

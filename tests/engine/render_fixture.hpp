@@ -31,9 +31,15 @@ struct RenderFixture {
 
 RendererSettings test_settings();
 
+// Pixel (column, row from the top) of a `width` x `height` picture from `camera` where a world
+// point lands; false if off screen.
+bool project(const OrbitCamera& camera, int width, int height, const glm::vec3& world, int& column,
+             int& row);
+
 // Compares `image` with golden/<name>.png (threshold per channel, allowed fraction beyond).
 // Writes <name>.new.png and <name>.diff.png into the build folder when they differ, and
 // rewrites the golden instead when BREAKWAVE_UPDATE_GOLDEN=1. Returns "" when it passes.
-std::string check_golden(const Image& image, const std::string& name, int threshold, double allowed_fraction);
+std::string check_golden(const Image& image, const std::string& name, int threshold,
+                         double allowed_fraction);
 
 }  // namespace breakwave::engine::test
