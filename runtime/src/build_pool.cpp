@@ -1,19 +1,15 @@
-// BuildPool: persistent threads for WaveInstance::build_parallel.
+// BuildPool: persistent threads that run the stages of a plan (build_pool.hpp).
 #include "build_pool.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <system_error>
 
-#include "wave_instance_impl.hpp"
-
 namespace breakwave {
 
-BuildPool::BuildPool(WaveInstance& instance, uint32_t threads) : instance_(instance), requested_(threads) {
+BuildPool::BuildPool(uint32_t threads) : requested_(threads) {
   // Everything that may throw comes before the first thread starts.
-  workers_.reserve(threads);
   threads_.reserve(threads);
-  for (uint32_t i = 0; i < threads; ++i) workers_.push_back(instance.make_worker());
   sync_ = std::make_unique<std::barrier<StageDone>>(std::ptrdiff_t(threads), StageDone{this});
   for (uint32_t i = 1; i < threads; ++i) {
     try {
@@ -21,7 +17,6 @@ BuildPool::BuildPool(WaveInstance& instance, uint32_t threads) : instance_(insta
     } catch (const std::system_error&) {
       // Fewer threads than asked: the missing ones leave the barrier, the rest do the work.
       for (uint32_t j = i; j < threads; ++j) sync_->arrive_and_drop();
-      workers_.resize(i);
       break;
     }
   }
@@ -39,24 +34,25 @@ BuildPool::~BuildPool() {
 void BuildPool::StageDone::operator()() noexcept {
   BuildPool& p = *pool;
   const auto now = std::chrono::steady_clock::now();
-  add_stage_time(p.plan_->phase[p.stage_], std::chrono::duration<double, std::milli>(now - p.stage_start_).count(),
-                 *p.times_);
+  p.job_->stage_done(p.stage_,
+                     std::chrono::duration<double, std::milli>(now - p.stage_start_).count());
   p.stage_start_ = now;
   ++p.stage_;
   p.next_.store(0);
 }
 
 void BuildPool::work(uint32_t id) {
-  const BuildPlan& plan = *plan_;
-  const uint32_t n = uint32_t(workers_.size());
+  StageJob& job = *job_;
+  const uint32_t n = threads();
   // Every thread counts the stages itself: after the last barrier it reads no shared state, as
-  // the caller may already be setting up the next build or have returned (the plan lives on
+  // the caller may already be setting up the next run or have returned (the items live on
   // its stack), so the stage count is read once, before the first barrier.
-  const uint32_t stages = plan.stage_count;
+  const std::span<const uint32_t> items = items_;
+  const uint32_t stages = uint32_t(items.size());
   for (uint32_t stage = 0; stage < stages; ++stage) {
-    const uint32_t items = plan.items[stage], chunk = std::max<uint32_t>(1, items / (4 * n));
-    for (uint32_t b; (b = next_.fetch_add(chunk)) < items;)
-      instance_.run_stage(stage, b, std::min(items, b + chunk), workers_[id], *out_);
+    const uint32_t count = items[stage], chunk = std::max<uint32_t>(1, count / (4 * n));
+    for (uint32_t b; (b = next_.fetch_add(chunk)) < count;)
+      job.run(stage, b, std::min(count, b + chunk), id);
     sync_->arrive_and_wait();
   }
 }
@@ -74,19 +70,18 @@ void BuildPool::loop(uint32_t id) {
   }
 }
 
-void BuildPool::run(const BuildPlan& plan, FrameGeometry& out, FrameStats& times) {
+void BuildPool::run(std::span<const uint32_t> items, StageJob& job) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    plan_ = &plan;
-    out_ = &out;
-    times_ = &times;
+    items_ = items;
+    job_ = &job;
     stage_ = 0;
     next_.store(0);
     stage_start_ = std::chrono::steady_clock::now();
     ++generation_;
   }
   wake_.notify_all();
-  work(0);  // returns after the last stage's barrier: every thread is done with this build
+  work(0);  // returns after the last stage's barrier: every thread is done with this run
 }
 
 }  // namespace breakwave

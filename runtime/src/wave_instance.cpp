@@ -342,8 +342,11 @@ Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32
   if (!m.pool || m.pool->requested() != threads) {
     m.pool.reset();  // joins the old threads first
     try {
-      m.pool = std::make_unique<BuildPool>(*this, threads);
+      m.pool = std::make_unique<BuildPool>(threads);
+      m.pool_workers.clear();
+      for (uint32_t i = 0; i < m.pool->threads(); ++i) m.pool_workers.push_back(make_worker());
     } catch (const std::bad_alloc&) {
+      m.pool.reset();
       return Status(StatusCode::out_of_memory,
                     "build_parallel: out of memory starting the threads");
     }
@@ -353,7 +356,24 @@ Status WaveInstance::build_parallel(const View& view, FrameGeometry& out, uint32
   if (!plan) return plan.status();
   FrameStats times{};
   times.tiling_ms = ms_since(t0);  // culling counts as tiling
-  m.pool->run(plan.value(), out, times);
+  // The pool's threads run this build's stages, each with its own worker.
+  struct Job final : StageJob {
+    WaveInstance& instance;
+    std::vector<BuildWorker>& workers;
+    const BuildPlan& plan;
+    FrameGeometry& out;
+    FrameStats& times;
+    Job(WaveInstance& i, std::vector<BuildWorker>& w, const BuildPlan& p, FrameGeometry& o,
+        FrameStats& t)
+        : instance(i), workers(w), plan(p), out(o), times(t) {}
+    void run(uint32_t stage, uint32_t begin, uint32_t end, uint32_t thread) override {
+      instance.run_stage(stage, begin, end, workers[thread], out);
+    }
+    void stage_done(uint32_t stage, double ms) override {
+      add_stage_time(plan.phase[stage], ms, times);
+    }
+  } job(*this, m.pool_workers, plan.value(), out, times);
+  m.pool->run({plan.value().items.data(), plan.value().stage_count}, job);
   Status st = end_build(out);
   copy_times(times, out.stats);  // wall time of each phase across all threads
   return st;

@@ -141,7 +141,8 @@ struct WaveInstance::Impl {
   bool building = false;
   uint64_t build_number = 0;  // counts begin_build calls; keys the workers' strip caches
   BuildWorker serial;
-  std::unique_ptr<BuildPool> pool;  // build_parallel's threads; last, so it is joined first
+  std::vector<BuildWorker> pool_workers;  // one per thread of `pool`; [0] is the caller's
+  std::unique_ptr<BuildPool> pool;        // build_parallel's threads; last, so it is joined first
 
   Impl();
   ~Impl();
@@ -190,6 +191,9 @@ struct WaveInstance::Impl {
 
   // Decimates, scales and boxes every stored frame's outline (create and set_lod).
   void prepare_outlines(float decimation_tolerance);
+  // Thinning and frustum culling for `view` (culling.cpp): sets built, strip_after,
+  // strip_first, built_count and strip_count.
+  void choose_lines(const View& view);
 
   void stage_tiling(uint32_t begin, uint32_t end, BuildWorker::Impl& w);
   void link_nearest(uint32_t strip, const CrossEdge* edges, uint32_t count);
@@ -215,8 +219,5 @@ uint64_t outline_foam(std::span<const Vec2f> outline, std::span<const SplashPart
 // Returns the point tests made: O(n log n) at most (see outline_lod.cpp).
 uint64_t decimate_outline(std::span<const Vec2f> in, float tolerance, std::vector<uint8_t>& keep,
                           std::vector<std::pair<uint32_t, uint32_t>>& stack);
-
-// True when the box [lo, hi] lies wholly outside one plane of the clip volume of `m`.
-bool box_outside_frustum(const std::array<float, 16>& m, const float lo[3], const float hi[3]);
 
 }  // namespace breakwave
