@@ -102,18 +102,20 @@ WaterSample WaveInstance::Impl::evaluate(float X, float Z, int what) const {
       const float cx = (X - cell_x0) * cell_inv, cz = (Z - cell_z0) * cell_inv;
       if (!(cx >= 0 && cz >= 0 && cx < float(cells_x) && cz < float(cells_z))) return out;
       auto [lo, hi] = coast_cell[size_t(cz) * cells_x + size_t(cx)];
-      if (!(t_of(lo) >= 0 && t_of(hi) <= 0)) lo = 0, hi = n - 1;
-      if (!(t_of(lo) >= 0 && t_of(hi) <= 0) || lo == hi) return out;
-      // The last k < hi with t_k >= 0 (branch-free: the side is as good as random).
-      for (uint32_t len = hi - lo; len > 1;) {
-        const uint32_t half = len / 2;
-        lo = t_of(lo + half) >= 0 ? lo + half : lo;
-        len -= half;
-      }
-      const float ta = t_of(lo), tb = t_of(lo + 1);
-      p.k = lo;
+      float t_lo = t_of(lo), t_hi = t_of(hi);
+      if (!(t_lo >= 0 && t_hi <= 0)) lo = 0, hi = n - 1, t_lo = t_of(lo), t_hi = t_of(hi);
+      if (!(t_lo >= 0 && t_hi <= 0) || lo == hi) return out;
+      // The last k < hi with t_k >= 0: t is close to linear in k over a cell, so the secant
+      // between lo and hi lands on it or next to it, and a step or two finds it (t falls with
+      // k, so this is the line a binary search finds, in fewer dependent steps).
+      uint32_t k = lo;
+      if (t_lo > t_hi) k += std::min(hi - lo - 1, uint32_t(t_lo / (t_lo - t_hi) * float(hi - lo)));
+      float ta = t_of(k), tb = t_of(k + 1);
+      while (ta < 0 && k > lo) tb = ta, ta = t_of(--k);
+      while (tb >= 0 && k + 1 < hi) ta = tb, tb = t_of(++k + 1);
+      p.k = k;
       p.f = ta - tb > 0 ? ta / (ta - tb) : 0.0f;
-      p.x = x_of(lo) + (x_of(lo + 1) - x_of(lo)) * p.f;
+      p.x = x_of(k) + (x_of(k + 1) - x_of(k)) * p.f;
     }
     const LineFrame &a = L[p.k], &b = L[std::min(p.k + 1, n - 1)];
     p.nx = a.nx + (b.nx - a.nx) * p.f;
