@@ -13,6 +13,22 @@ namespace {
 constexpr uint64_t kUnitsPerFrame = uint64_t(1) << kPositionBits;
 constexpr uint64_t kUnitMask = kUnitsPerFrame - 1;
 
+// The full 128-bit product a x b, from four 32 x 32-bit products.
+void multiply(uint64_t a, uint64_t b, uint64_t& hi, uint64_t& lo) {
+  const uint64_t a0 = a & 0xffffffffu, a1 = a >> 32, b0 = b & 0xffffffffu, b1 = b >> 32;
+  const uint64_t p00 = a0 * b0, p01 = a0 * b1, p10 = a1 * b0, p11 = a1 * b1;
+  const uint64_t middle = (p00 >> 32) + (p01 & 0xffffffffu) + (p10 & 0xffffffffu);  // < 3 x 2^32
+  lo = (middle << 32) | (p00 & 0xffffffffu);
+  hi = p11 + (p01 >> 32) + (p10 >> 32) + (middle >> 32);
+}
+
+// (hi x 2^64 + lo) mod m for a 32-bit m, 32 bits at a time (each step's value < m x 2^32).
+uint32_t remainder(uint64_t hi, uint64_t lo, uint32_t m) {
+  uint64_t r = hi % m;
+  r = ((r << 32) | (lo >> 32)) % m;
+  return uint32_t(((r << 32) | (lo & 0xffffffffu)) % m);
+}
+
 }  // namespace
 
 uint32_t noise_rows_for(uint32_t lines, uint32_t dk) {
@@ -105,15 +121,25 @@ uint32_t LineSampler::row(uint32_t k, uint64_t i) const {
   return uint32_t((k % K + (cycle % K) * (settings_.dk % K)) % K);
 }
 
-uint128_t LineSampler::position(uint32_t k, uint64_t i) const {
+LineSampler::Position LineSampler::position(uint32_t k, uint64_t i) const {
   const uint64_t* cum = cum_.data() + begin_[k];
   const uint64_t n = start_[k] + i;  // no overflow: start < 2^28 entries, i <= 2^40
   const uint64_t cycles = n / cycle_, rest = n % cycle_;
-  return (uint128_t)cycles * cum[cycle_] + cum[rest] - cum[start_[k]];
+  // cycles x cum[cycle] + cum[rest] - cum[start] in 128 bits (the sum is never negative).
+  Position p;
+  multiply(cycles, cum[cycle_], p.hi, p.lo);
+  p.lo += cum[rest];
+  p.hi += p.lo < cum[rest];  // carry
+  const uint64_t start = cum[start_[k]];
+  p.hi -= p.lo < start;  // borrow
+  p.lo -= start;
+  return p;
 }
 
-uint32_t LineSampler::frame_of(uint128_t p) const {
-  return uint32_t((p >> kPositionBits) % settings_.frames);
+uint32_t LineSampler::frame_of(Position p) const {
+  // (p >> kPositionBits) mod F: whole frames, wrapped into the segment.
+  return remainder(p.hi >> kPositionBits, (p.hi << (64 - kPositionBits)) | (p.lo >> kPositionBits),
+                   settings_.frames);
 }
 
 void LineSampler::set_tick(uint64_t tick) {
@@ -126,21 +152,22 @@ uint32_t LineSampler::frame_at(uint32_t k, uint64_t tick) const {
 }
 
 int64_t LineSampler::steps(uint32_t k) const {
-  return int64_t(uint64_t(position(k, tick_) >> kPositionBits));
+  const Position p = position(k, tick_);  // whole frames, the low 64 bits of them
+  return int64_t((p.hi << (64 - kPositionBits)) | (p.lo >> kPositionBits));
 }
 
 double LineSampler::carry(uint32_t k) const {
-  return double(uint64_t(position(k, tick_)) & kUnitMask) / double(kUnitsPerFrame);
+  return double(position(k, tick_).lo & kUnitMask) / double(kUnitsPerFrame);
 }
 
 LineSampler::Cursor LineSampler::cursor(uint32_t k, uint64_t tick) const {
   Cursor c;
   tick = std::min(tick, kMaxTick);
-  const uint128_t p = position(k, tick);
+  const Position p = position(k, tick);
   c.s_ = this;
   c.cum_ = cum_.data() + begin_[k];
   c.index_ = (start_[k] + tick) % cycle_;
-  c.units_ = uint64_t(p) & kUnitMask;
+  c.units_ = p.lo & kUnitMask;
   c.tick_ = tick;
   c.frame_ = frame_of(p);
   return c;

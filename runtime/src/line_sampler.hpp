@@ -38,9 +38,6 @@ struct LineSamplerSettings {
   uint64_t seed = 1;
 };
 
-// GCC and Clang's 128-bit integer (positions past 2^64 units, i.e. 2^40 frames, for huge ds).
-__extension__ typedef unsigned __int128 uint128_t;
-
 constexpr uint32_t kMaxNoiseRows = 4096;
 // The position unit: 2^-24 of a stored frame.
 constexpr int kPositionBits = 24;
@@ -96,9 +93,14 @@ class LineSampler {
   Cursor cursor(uint32_t k, uint64_t tick) const;
 
  private:
-  // Line k's position at tick i [2^-24 frame], unwrapped.
-  uint128_t position(uint32_t k, uint64_t i) const;
-  uint32_t frame_of(uint128_t position) const;
+  // A position in units of 2^-24 frame, unwrapped: hi x 2^64 + lo (it passes 2^64 units,
+  // 2^40 frames, only for huge ds; two 64-bit halves, as MSVC has no 128-bit integer).
+  struct Position {
+    uint64_t hi = 0, lo = 0;
+  };
+  // Line k's position at tick i.
+  Position position(uint32_t k, uint64_t i) const;
+  uint32_t frame_of(Position position) const;
 
   LineSamplerSettings settings_;
   uint32_t rows_ = 0, columns_ = 0;

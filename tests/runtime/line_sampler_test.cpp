@@ -134,6 +134,36 @@ TEST(LineSampler, SeekingEqualsSteppingBitForBit) {
   EXPECT_GT(far.steps(0), int64_t(kMaxTick / 4));
 }
 
+// Positions past 2^64 units (2^40 frames: a fast rate near the longest time) stay exact. After
+// m whole cycles a line is at m x U units, U its position after one cycle, so its steps, carry
+// and frame are known from one cycle's reading with 64-bit products alone.
+TEST(LineSampler, PositionsPast64BitsStayExact) {
+  constexpr uint32_t F = 397;            // not a power of two: the wrap needs all the bits
+  constexpr double kUnits = 16777216.0;  // 2^24 units a frame
+  for (uint32_t dk : {20u, 0u}) {
+    LineSampler s = make(8, 1000.5, dk, F, 64);
+    const uint64_t cycle = dk ? uint64_t(s.noise_rows()) * 64 : 64;
+    s.set_tick(cycle);
+    int64_t whole[8];
+    uint64_t part[8];  // U = whole x 2^24 + part
+    for (uint32_t k = 0; k < 8; ++k) whole[k] = s.steps(k), part[k] = uint64_t(s.carry(k) * kUnits);
+    const uint64_t m = kMaxTick / cycle;
+    s.set_tick(m * cycle);
+    for (uint32_t k = 0; k < 8; ++k) {
+      const uint64_t low = m * part[k];  // < 2^40 x 2^24
+      const uint64_t steps = m * uint64_t(whole[k]) + (low >> 24);
+      ASSERT_GT(steps, uint64_t(1) << 40) << "the position must pass 2^64 units";
+      EXPECT_EQ(s.steps(k), int64_t(steps)) << "dk " << dk << " line " << k;
+      EXPECT_EQ(s.carry(k), double(low & 0xffffff) / kUnits);
+      EXPECT_EQ(s.frame(k), uint32_t(steps % F));
+      EXPECT_EQ(s.frame_at(k, m * cycle), s.frame(k));
+    }
+    // The cursor walks there tick by tick (to m x cycle <= kMaxTick, where frame_at stops).
+    LineSampler::Cursor c = s.cursor(3, m * cycle - 100);
+    for (int i = 0; i <= 100; ++i, c.next()) ASSERT_EQ(c.frame(), s.frame_at(3, c.tick())) << i;
+  }
+}
+
 TEST(LineSampler, ExtremeRates) {
   LineSampler slow = make(3, 1e-9, 20);
   slow.step(100000);
