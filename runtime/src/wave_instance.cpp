@@ -200,13 +200,11 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     m.spray = std::move(spray).value();
 
     m.prepare_outlines(settings.lod.decimation_tolerance);
+    // Decimation only drops vertices, so this is the asset's largest outline: lines x it is
+    // the budget's line_vertices, which check_create_budget keeps within 32-bit indices.
     m.buffer_vertices = std::max(m.max_vertices, m.asset->max_outline_vertices());
     m.still_water = float(meta.still_water_level) * m.scale;
     m.frame_seconds = float(meta.frame_interval * time_scale);
-    // Indices are 32-bit: every vertex and index of a frame must be addressable.
-    if (double(settings.lines) * double(m.buffer_vertices) * 6.0 > double(UINT32_MAX))
-      return Status(StatusCode::invalid_argument,
-                    "create: lines x outline vertices is too large for 32-bit indices");
 
     const size_t n = settings.lines, V = n * m.buffer_vertices;
     m.candidates.resize(n);

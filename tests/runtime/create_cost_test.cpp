@@ -177,6 +177,27 @@ TEST(CreateCost, HugeCountsAreRefusedNamingTheLimit) {
             std::string::npos);
 }
 
+// Indices are 32-bit: the budget refuses a mesh whose indices they cannot address before
+// create allocates (create's buffers hold lines x max_outline_vertices, the budget's
+// line_vertices, so create needs no check of its own), and only such a mesh.
+TEST(CreateCost, MeshesPast32BitIndicesAreRefusedByTheBudget) {
+  const std::shared_ptr<const Asset> a = crafted("huge-counts");  // 2^20 vertices a frame
+  ASSERT_TRUE(a);
+  WaveSettings s;
+  s.limits.max_splash_particles = 8u << 20;
+  s.limits.max_line_vertices = UINT64_MAX;
+  s.lines = 683;  // 6 x 683 x 2^20 indices > UINT32_MAX
+  auto r = WaveInstance::create(a, s);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::invalid_argument);
+  EXPECT_NE(r.status().message().find("32-bit indices"), std::string::npos) << r.status().message();
+  s.lines = 682;  // 6 x 682 x 2^20 <= UINT32_MAX: addressable, refused for its memory instead
+  r = WaveInstance::create(a, s);
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), StatusCode::out_of_memory);
+  EXPECT_EQ(r.status().message().find("32-bit"), std::string::npos) << r.status().message();
+}
+
 TEST(CreateCost, TheEstimateCoversWhatCreateAllocates) {
   // The estimate is an upper bound: with the limit at the estimate create succeeds, and the
   // estimate scales with lines x vertices.
