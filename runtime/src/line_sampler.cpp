@@ -24,6 +24,7 @@ void multiply(uint64_t a, uint64_t b, uint64_t& hi, uint64_t& lo) {
 
 // (hi x 2^64 + lo) mod m for a 32-bit m, 32 bits at a time (each step's value < m x 2^32).
 uint32_t remainder(uint64_t hi, uint64_t lo, uint32_t m) {
+  if (hi == 0) return uint32_t(lo % m);  // every position below 2^88 units: one division
   uint64_t r = hi % m;
   r = ((r << 32) | (lo >> 32)) % m;
   return uint32_t(((r << 32) | (lo & 0xffffffffu)) % m);

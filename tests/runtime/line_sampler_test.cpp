@@ -134,28 +134,33 @@ TEST(LineSampler, SeekingEqualsSteppingBitForBit) {
   EXPECT_GT(far.steps(0), int64_t(kMaxTick / 4));
 }
 
-// Positions past 2^64 units (2^40 frames: a fast rate near the longest time) stay exact. After
-// m whole cycles a line is at m x U units, U its position after one cycle, so its steps, carry
-// and frame are known from one cycle's reading with 64-bit products alone.
+// Positions past 2^64 units (2^40 frames: a fast rate near the longest time) stay exact, and
+// past 2^88 units (whole frames past 2^64) at the fastest rates. After m whole cycles a line is
+// at m x U units, U its position after one cycle, so its steps (modulo 2^64), carry and frame
+// follow from one cycle's reading with 64-bit products alone.
 TEST(LineSampler, PositionsPast64BitsStayExact) {
   constexpr uint32_t F = 397;            // not a power of two: the wrap needs all the bits
   constexpr double kUnits = 16777216.0;  // 2^24 units a frame
-  for (uint32_t dk : {20u, 0u}) {
-    LineSampler s = make(8, 1000.5, dk, F, 64);
-    const uint64_t cycle = dk ? uint64_t(s.noise_rows()) * 64 : 64;
+  struct Case {
+    uint32_t dk;
+    double ds, frames_past;  // the position's whole frames must pass frames_past
+  };
+  for (const Case& t : {Case{20, 1000.5, 0x1p40}, Case{0, 1000.5, 0x1p40}, Case{0, 1e8, 0x1p64}}) {
+    LineSampler s = make(8, t.ds, t.dk, F, 64);
+    const uint64_t cycle = t.dk ? uint64_t(s.noise_rows()) * 64 : 64;
     s.set_tick(cycle);
-    int64_t whole[8];
-    uint64_t part[8];  // U = whole x 2^24 + part
-    for (uint32_t k = 0; k < 8; ++k) whole[k] = s.steps(k), part[k] = uint64_t(s.carry(k) * kUnits);
+    uint64_t whole[8], part[8];  // U = whole x 2^24 + part
+    for (uint32_t k = 0; k < 8; ++k)
+      whole[k] = uint64_t(s.steps(k)), part[k] = uint64_t(s.carry(k) * kUnits);
     const uint64_t m = kMaxTick / cycle;
     s.set_tick(m * cycle);
     for (uint32_t k = 0; k < 8; ++k) {
-      const uint64_t low = m * part[k];  // < 2^40 x 2^24
-      const uint64_t steps = m * uint64_t(whole[k]) + (low >> 24);
-      ASSERT_GT(steps, uint64_t(1) << 40) << "the position must pass 2^64 units";
-      EXPECT_EQ(s.steps(k), int64_t(steps)) << "dk " << dk << " line " << k;
+      ASSERT_GT(double(m) * double(whole[k]), t.frames_past) << "the position is not far enough";
+      const uint64_t low = m * part[k];                            // < 2^40 x 2^24
+      EXPECT_EQ(uint64_t(s.steps(k)), m * whole[k] + (low >> 24))  // both modulo 2^64
+          << "ds " << t.ds << " dk " << t.dk << " line " << k;
       EXPECT_EQ(s.carry(k), double(low & 0xffffff) / kUnits);
-      EXPECT_EQ(s.frame(k), uint32_t(steps % F));
+      EXPECT_EQ(s.frame(k), ((m % F) * (whole[k] % F) + (low >> 24)) % F);
       EXPECT_EQ(s.frame_at(k, m * cycle), s.frame(k));
     }
     // The cursor walks there tick by tick (to m x cycle <= kMaxTick, where frame_at stops).
