@@ -103,13 +103,23 @@ WaterSample WaveInstance::Impl::evaluate(float X, float Z, int what) const {
       if (!(cx >= 0 && cz >= 0 && cx < float(cells_x) && cz < float(cells_z))) return out;
       auto [lo, hi] = coast_cell[size_t(cz) * cells_x + size_t(cx)];
       float t_lo = t_of(lo), t_hi = t_of(hi);
-      if (!(t_lo >= 0 && t_hi <= 0)) lo = 0, hi = n - 1, t_lo = t_of(lo), t_hi = t_of(hi);
+      const bool in_cell = t_lo >= 0 && t_hi <= 0;
+      if (!in_cell) lo = 0, hi = n - 1, t_lo = t_of(lo), t_hi = t_of(hi);
       if (!(t_lo >= 0 && t_hi <= 0) || lo == hi) return out;
-      // The last k < hi with t_k >= 0: t is close to linear in k over a cell, so the secant
-      // between lo and hi lands on it or next to it, and a step or two finds it (t falls with
-      // k, so this is the line a binary search finds, in fewer dependent steps).
+      // The last k < hi with t_k >= 0. Among a cell's few lines t is close to linear in k, so
+      // the secant between lo and hi lands on it or next to it and a step or two finds it;
+      // over the whole wave a binary search (branch-free: the side is as good as random).
+      // As t falls with k, both give the same line.
       uint32_t k = lo;
-      if (t_lo > t_hi) k += std::min(hi - lo - 1, uint32_t(t_lo / (t_lo - t_hi) * float(hi - lo)));
+      if (!in_cell) {
+        for (uint32_t len = hi - lo; len > 1;) {
+          const uint32_t half = len / 2;
+          k = t_of(k + half) >= 0 ? k + half : k;
+          len -= half;
+        }
+      } else if (t_lo > t_hi) {
+        k += std::min(hi - lo - 1, uint32_t(t_lo / (t_lo - t_hi) * float(hi - lo)));
+      }
       float ta = t_of(k), tb = t_of(k + 1);
       while (ta < 0 && k > lo) tb = ta, ta = t_of(--k);
       while (tb >= 0 && k + 1 < hi) ta = tb, tb = t_of(++k + 1);
