@@ -48,12 +48,19 @@ struct Buoy {
   float x = 0, z = 0, y = 0, vy = 0;
   std::array<float, 3> up{0, 1, 0};
   void step(const std::vector<breakwave::WaveInstancePtr>& waves, float still_water, float dt) {
+    // The highest water of the waves that cover the point (a trough too: the buoy sinks into
+    // it); still water where none does.
+    bool covered = false;
     float water = still_water;
-    for (const auto& w : waves) {  // the highest water of the waves that cover the point
+    up = {0, 1, 0};
+    for (const auto& w : waves) {
       bool on = false;
       const auto h = w->water_height(x, z, &on);
-      if (h.ok() && on && h.value() > water)
-        water = h.value(), up = w->surface_normal(x, z).value();
+      if (!h.ok() || !on || (covered && h.value() <= water)) continue;
+      const auto n = w->surface_normal(x, z);
+      if (!n.ok()) continue;
+      covered = true;
+      water = h.value(), up = n.value();
     }
     vy += (40.0f * (water - y) - 6.0f * vy) * dt;  // buoyancy and drag, per unit mass
     y += vy * dt;
