@@ -1,12 +1,45 @@
-// Foam that reads as foam: the runtime's per-vertex foam (0..1) sets how much of the
-// surface a procedural pattern covers, so low foam shows as scattered patches and streaks
-// and full foam as a white sheet, instead of a flat tint. Two octaves of value noise in
-// world space (u_foam_scale: cells per metre), one of them stretched along the crest (z)
-// as a breaker's foam lines are. No texture, so the lean path can use it too.
+// Foam that reads as foam: bright aerated water broken by holes of clear water, not a flat
+// tint. The runtime's per-vertex foam (0..1) sets how much of a cellular (Worley) pattern
+// is foam: where foam is low, a thin lace along the cells' borders (the residual foam on a
+// bore's back); as it grows the lace thickens and brightens and the holes close, to a
+// white sheet on the lip. The local cover wanders in patches, so the foam's edge breaks
+// up. The cells are stretched along x, the way a breaker drags its foam into streaks, and
+// lie in world space (height folded in, for the steep lip), so they are
+// the same from frame to frame; where a cell is smaller than about two pixels the pattern
+// gives way to its mean cover, so distant foam does not shimmer. No texture, so the lean
+// path can use it too. u_foam_scale: cells per metre.
 uniform float u_foam_scale;
 
-// A hash of a lattice cell without sin() (on llvmpipe sin is a long polynomial per pixel):
-// Dave Hoskins' "hash without sine" (hash12).
+// Two hashes of a lattice cell without sin() (on llvmpipe sin is a long polynomial per
+// pixel): Dave Hoskins' "hash without sine" (hash22).
+vec2 foam_hash2(vec2 c) {
+  vec3 p = fract(vec3(c.xyx) * vec3(0.1031, 0.1030, 0.0973));
+  p += dot(p, p.yzx + 33.33);
+  return fract((p.xx + p.yz) * p.zy);
+}
+
+// Cellular noise: (distance to the nearest feature point, to the second nearest, that
+// cell's random value), feature points jittered in each unit cell of p.
+vec3 foam_cells(vec2 p) {
+  vec2 c = floor(p), f = fract(p);
+  float d1 = 8.0, d2 = 8.0, id = 0.0;
+  for (int j = -1; j <= 1; ++j)
+    for (int i = -1; i <= 1; ++i) {
+      vec2 o = vec2(float(i), float(j));
+      vec2 h = foam_hash2(c + o);
+      vec2 r = o + 0.1 + 0.8 * h - f;
+      float d = dot(r, r);
+      if (d < d1) {
+        d2 = d1;
+        d1 = d;
+        id = h.x;
+      } else {
+        d2 = min(d2, d);
+      }
+    }
+  return vec3(sqrt(d1), sqrt(d2), id);
+}
+
 float foam_hash(vec2 c) {
   vec3 p = fract(vec3(c.xyx) * 0.1031);
   p += dot(p, p.yzx + 33.33);
@@ -21,12 +54,35 @@ float foam_value_noise(vec2 p) {
   return mix(mix(a, b, s.x), mix(d, e, s.x), s.y);
 }
 
-// Fraction of the pixel that is foam, for the vertex foam `amount` at world point `p`.
-float foam_cover(float amount, vec3 p) {
-  if (amount <= 0.01) return 0.0;
-  // The lip and the bore are steep: fold the height into the pattern's plane.
-  vec2 q = vec2(p.x + 0.7 * p.y, p.z) * u_foam_scale;
-  float pattern = 0.65 * foam_value_noise(q * vec2(1.0, 0.45)) + 0.35 * foam_value_noise(q * 3.1 + 17.0);
-  float threshold = 1.05 - 1.1 * clamp(amount, 0.0, 1.0);
-  return 0.92 * smoothstep(threshold - 0.2, threshold + 0.2, pattern);  // a little water shows through
+// For the vertex foam `amount` at world point `p`: (fraction of the pixel that is foam,
+// its brightness: 1 deep in the foam, less at its rims).
+vec2 foam_cover(float amount, vec3 p) {
+  if (amount <= 0.01) return vec2(0.0);
+  // Streaks along the flow (x); the lip and the bore are steep: fold the height in.
+  vec2 q = vec2((p.x + 0.7 * p.y) * 0.7, p.z) * u_foam_scale;
+  float pixel = length(fwidth(q));  // cells per pixel
+  // Patches a few cells wide: the local cover wanders around the runtime's amount.
+  float a = clamp(amount * (0.45 + 1.1 * foam_value_noise(q * 0.3 + 5.0)), 0.0, 1.0);
+  vec3 cell = foam_cells(q);
+  // Foam is a lace along the cells' borders (F2 - F1 small) around holes of clear water;
+  // as the cover grows the lace widens and the holes close (each cell's hole its own
+  // size), to a sheet. The rim is soft, at least a pixel wide.
+  float border = cell.y - cell.x;
+  float width = (1.1 * a * a - 0.04) * (0.6 + 0.8 * cell.z);  // none under a ~ 0.2
+  float soft = 0.06 + pixel;
+  float pattern = 1.0 - smoothstep(width - soft, width + soft, border);
+  // Brighter deep inside the lace (thicker foam), bubbly texture at a finer scale.
+  float inside = clamp((width - border) / max(width, 1e-3), 0.0, 1.0);
+  float bubbles = mix(foam_value_noise(q * 4.0), 0.5, smoothstep(0.06, 0.15, pixel));
+  float shade = (0.72 + 0.28 * inside) * (0.9 + 0.1 * bubbles);
+  // The mean of the pattern, what a pixel covering many cells sees.
+  float far = smoothstep(0.25, 0.6, pixel);
+  return vec2(mix(pattern, amount * (0.3 + 0.5 * amount), far), mix(shade, 0.85, far));
+}
+
+// Foam's own colour: bubbles scatter light many times, so foam is bright white from every
+// side (a large ambient share, wrapped sun) and is not tinted by the water's depth colour.
+vec3 foam_radiance(vec3 n, vec3 sun_dir, vec3 sun_color) {
+  float wrapped = 0.5 + 0.5 * dot(n, sun_dir);  // half-Lambert: no black side
+  return vec3(0.74, 0.78, 0.82) + sun_color * (0.1 + 0.16 * wrapped);
 }

@@ -9,6 +9,10 @@
 // reads no texture: the deep-water colour stands for what is below, and the sky is
 // evaluated per pixel (on llvmpipe cheaper than the cube-map fetch; measured 4-6 ms of
 // 41-47 ms CPU per 100k-triangle frame at 1280x720).
+// The wave's water fades out where it is thin above the ground profile (the swash film on
+// the sand): its edge follows a height above the ground, not the end of each line's
+// outline, and a band of wet, darker sand lies under the thinnest film. The output's
+// alpha carries that fade (the pass blends); the ocean is opaque.
 in vec4 v_world_foam;  // xyz: world position, w: foam
 in vec3 v_normal;
 uniform samplerCube u_sky;
@@ -24,6 +28,13 @@ uniform vec3 u_shallow_color;      // in-scattered colour of thin water (the lit
 uniform float u_refraction_scale;  // screen-space offset per unit normal tilt per metre
 uniform float u_glint_power;
 uniform vec2 u_crest;              // (still-water y [m], 1 / wave height [1/m])
+#ifndef BREAKWAVE_FLAT_WATER
+const int kGroundSamples = 128;
+uniform float u_ground[kGroundSamples];  // ground profile height [m] at evenly spaced x
+// (x of the first sample [m], samples per metre, film height where the fade starts [m],
+// 1 / the fade's height [1/m])
+uniform vec4 u_ground_x;
+#endif
 out vec4 o_color;
 
 const float kF0 = 0.02;  // reflectance at normal incidence for water, ((1.33 - 1) / (1.33 + 1))^2
@@ -33,6 +44,15 @@ float linear_depth(float d) {
   float n = u_depth_params.x, f = u_depth_params.y;
   return n * f / (f - d * (f - n));
 }
+
+#ifndef BREAKWAVE_FLAT_WATER
+// The ground's height under x (linear between samples, flat beyond the ends).
+float ground_height(float x) {
+  float t = clamp((x - u_ground_x.x) * u_ground_x.y, 0.0, float(kGroundSamples - 1));
+  int i = min(int(t), kGroundSamples - 2);
+  return mix(u_ground[i], u_ground[i + 1], t - float(i));
+}
+#endif
 
 void main() {
   vec3 v_world = v_world_foam.xyz;
@@ -89,6 +109,7 @@ void main() {
   float glint = pow(max(dot(r, u_sun_dir), 0.0), u_glint_power);
 #ifdef BREAKWAVE_FLAT_WATER
   color += u_sun_color * glint * 3.0;
+  o_color = vec4(color, 1.0);
 #else
   // Light through the thin lip: no depth of the wave itself is at hand, so the thickness
   // is estimated from cues: the underside of a curl (the normal faced away), high on the
@@ -100,10 +121,18 @@ void main() {
   vec3 scattered = u_shallow_color * u_sun_color * thin * (0.35 + 0.65 * against_sun * against_sun);
 
   color += scattered;
-  float foam = foam_cover(v_foam, v_world);
-  color += u_sun_color * glint * 3.0 * (1.0 - foam);
-  vec3 foam_color = vec3(0.92, 0.95, 0.97) * (0.6 + 0.4 * max(n.y, 0.0)) + 0.15 * u_sun_color * max(dot(n, u_sun_dir), 0.0);
-  color = mix(color, foam_color, foam);
+  vec2 foam = foam_cover(v_foam, v_world);
+  color += u_sun_color * glint * 3.0 * (1.0 - foam.x);
+  color = mix(color, foam.y * foam_radiance(n, u_sun_dir, u_sun_color), foam.x);
+
+  // The swash edge: as the water thins towards the ground it goes from opaque to a dark
+  // veil (wet sand seen through a film) to nothing. The outlines are the tops of the
+  // bake's particles, so they end a few particle sizes above the ground: the fade starts
+  // above it, and its edge is a height above the ground, not the end of each line.
+  float film = (v_world.y - ground_height(v_world.x) - u_ground_x.z) * u_ground_x.w;
+  float body_alpha = smoothstep(0.3, 1.0, film);
+  float alpha = mix(0.4 * smoothstep(0.0, 0.3, film), 1.0, body_alpha);
+  color = mix(vec3(0.09, 0.07, 0.05), color, body_alpha);
+  o_color = vec4(color, alpha);
 #endif
-  o_color = vec4(color, 1.0);
 }

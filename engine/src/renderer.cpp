@@ -84,7 +84,7 @@ Status Renderer::set_ground(const GroundDesc& ground) {
                   "ground: surroundings need reach > 0 and wave_height > 0");
   impl_->ground.set_ground(ground);
   impl_->ocean.set_ground(ground);
-  impl_->water.set_world(ground.still_water_y, ground.wave_height);
+  impl_->water.set_world(ground);
   return Status::Ok();
 }
 

@@ -1,12 +1,24 @@
 // Pass 3: the wave's water surface.
 #include "water_pass.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cstddef>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shader_program.hpp"
 
 namespace breakwave::engine::detail {
+namespace {
+
+constexpr int kGroundSamples = 128;  // water.frag.glsl's kGroundSamples
+// The swash film (x the wave height): transparent up to kSwashStart above the ground, then
+// a wet veil, then opaque at kSwashStart + kSwashFade. The beach's outlines end 0.15-0.55
+// wave heights above the ground (the tops of the last particles).
+constexpr float kSwashStart = 0.3f;
+constexpr float kSwashFade = 0.3f;
+
+}  // namespace
 
 WaterPass::~WaterPass() {
   for (GLuint p : {water_.id, lean_.id, flat_.id, flat_lean_.id, line_program_})
@@ -42,6 +54,8 @@ Status WaterPass::create(const RendererSettings& s) {
     p.depth_params = loc("u_depth_params");
     p.crest = loc("u_crest");
     p.foam_scale = loc("u_foam_scale");
+    p.ground = loc("u_ground");  // -1 in the flat ocean's programs
+    p.ground_x = loc("u_ground_x");
     glUseProgram(p.id);  // what is fixed at create
     glUniform3fv(loc("u_sun_dir"), 1, glm::value_ptr(sun));
     glUniform3fv(loc("u_sun_color"), 1, glm::value_ptr(s.sun_color));
@@ -76,9 +90,37 @@ void bind_surface_vertex_layout() {
                         reinterpret_cast<void*>(offsetof(SurfaceVertex, foam)));
 }
 
-void WaterPass::set_world(float still_water_y, float wave_height) {
-  still_water_y_ = still_water_y;
-  wave_height_ = wave_height > 0.0f ? wave_height : 1.0f;
+void WaterPass::set_world(const GroundDesc& ground) {
+  still_water_y_ = ground.still_water_y;
+  wave_height_ = ground.wave_height > 0.0f ? ground.wave_height : 1.0f;
+  // The profile in world units, sampled evenly over its x range for water.frag.glsl's
+  // ground_height(); without a profile the ground is far below (no swash edge).
+  std::array<float, kGroundSamples> height;
+  height.fill(-1.0e6f);
+  float x0 = 0.0f, per_metre = 0.0f;
+  const std::span<const Vec2f> g = ground.profile;
+  const float scale = ground.world_scale;
+  if (g.size() >= 2 && g.back().x > g.front().x) {
+    x0 = g.front().x * scale;
+    const float span = (g.back().x - g.front().x) * scale;
+    per_metre = static_cast<float>(kGroundSamples - 1) / span;
+    size_t seg = 1;
+    for (int i = 0; i < kGroundSamples; ++i) {
+      const float x = g.front().x + (g.back().x - g.front().x) * static_cast<float>(i) /
+                                        static_cast<float>(kGroundSamples - 1);
+      while (seg + 1 < g.size() && g[seg].x < x) ++seg;  // the segment [seg - 1, seg] over x
+      const Vec2f a = g[seg - 1], b = g[seg];
+      const float t = b.x > a.x ? std::clamp((x - a.x) / (b.x - a.x), 0.0f, 1.0f) : 1.0f;
+      height[static_cast<size_t>(i)] = (a.y + (b.y - a.y) * t) * scale;
+    }
+  }
+  for (const Program* p : {&water_, &lean_}) {
+    glUseProgram(p->id);
+    glUniform1fv(p->ground, kGroundSamples, height.data());
+    glUniform4f(p->ground_x, x0, per_metre, kSwashStart * wave_height_,
+                1.0f / (kSwashFade * wave_height_));
+  }
+  glUseProgram(0);
 }
 
 void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
@@ -117,7 +159,7 @@ void WaterPass::use(const FrameContext& frame, const RenderToggles& toggles,
               1.0f / static_cast<float>(frame.height));
   glUniform2f(p.depth_params, frame.near_plane, frame.far_plane);
   glUniform2f(p.crest, still_water_y_, 1.0f / wave_height_);
-  glUniform1f(p.foam_scale, 5.0f / wave_height_);  // foam cells a fifth of the wave height
+  glUniform1f(p.foam_scale, 12.0f / wave_height_);  // foam cells a 12th of the wave height
   if (toggles.refraction) {
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_CUBE_MAP, inputs.sky_cube);
@@ -146,7 +188,11 @@ void WaterPass::draw(const FrameContext& frame, const RenderToggles& toggles,
     return;
   }
   use(frame, toggles, inputs, false);
+  // The swash edge fades out (alpha); the colour buffer's alpha is kept.
+  glEnable(GL_BLEND);
+  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   mesh_.draw();
+  glDisable(GL_BLEND);
   if (toggles.outlines) {
     glEnable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(-1.0f, -1.0f);  // lines win the depth test against their own faces

@@ -27,8 +27,9 @@ class WaterPass {
   WaterPass& operator=(const WaterPass&) = delete;
 
   Status create(const RendererSettings& settings);
-  // The world's still-water level and wave height [m] (the lip's crest cue, the foam's size).
-  void set_world(float still_water_y, float wave_height);
+  // The world: the still-water level and wave height [m] (the lip's crest cue, the foam's
+  // size, the swash edge's fade height) and the ground profile the swash edge fades over.
+  void set_world(const GroundDesc& ground);
   // Copies the surface, nearest-first when `eye` is given (see Renderer::upload).
   void upload(const FrameGeometry& geometry, const glm::vec3* eye);
   uint32_t triangles() const { return mesh_.index_count() / 3; }
@@ -44,7 +45,7 @@ class WaterPass {
   struct Program {
     GLuint id = 0;
     GLint view_proj = -1, view = -1, eye = -1, sun_dir = -1, inv_viewport = -1, depth_params = -1,
-          crest = -1, foam_scale = -1;
+          crest = -1, foam_scale = -1, ground = -1, ground_x = -1;
   };
   void draw_lines(const FrameContext& frame, float r, float g, float b) const;
 

@@ -36,7 +36,9 @@ TEST(EngineRuntimeImage, SyntheticAssetThroughWaveInstance) {
   ASSERT_FALSE(geometry.indices.empty());
   glm::vec3 lo, hi;
   ASSERT_TRUE(geometry_bounds(geometry, lo, hi));
-  ASSERT_TRUE(renderer.value()->set_ground({asset.value()->ground_profile(), 1.0f, lo.z, hi.z}).ok());
+  GroundDesc ground{asset.value()->ground_profile(), 1.0f, lo.z, hi.z};
+  ground.wave_height = wave.height;  // the swash edge fades over a fraction of it
+  ASSERT_TRUE(renderer.value()->set_ground(ground).ok());
 
   OrbitCamera camera = frame_bounds(lo, hi);
   camera.distance *= 0.6f;

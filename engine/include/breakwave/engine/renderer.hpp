@@ -72,7 +72,8 @@ struct GroundDesc {
   bool surroundings = false;
   float still_water_y = 0.0f;  // [m] world: the ocean's height (drawn a hair below it)
   float ocean_inner_x = 0.0f;  // [m] world: the wave's offshore edge
-  float wave_height = 1.0f;    // [m] world: scales the crest cue of the lip's scattering
+  float wave_height = 1.0f;    // [m] world: scales the lip's crest cue, the foam's cells and
+                               //   the swash edge's fade height (water.frag.glsl)
   float reach = 1.0e5f;        // [m] world
 };
 
