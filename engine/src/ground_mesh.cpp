@@ -1,6 +1,7 @@
 // The ground or wharf mesh, and the world around the wave.
 #include "ground_mesh.hpp"
 
+#include <array>
 #include <cmath>
 
 namespace breakwave::engine::detail {
@@ -45,6 +46,44 @@ std::vector<float> widening_breaks(float lo, float hi, float step, float reach, 
   breaks.push_back(hi);
   for (float d : outside) breaks.push_back(hi + d);
   return breaks;
+}
+
+std::vector<Vec2f> shore_profile(std::span<const Vec2f> world_profile, float keep_x,
+                                 float wave_height) {
+  std::vector<Vec2f> out;
+  size_t i = 0;
+  for (; i < world_profile.size() && world_profile[i].x < keep_x; ++i)
+    out.push_back(world_profile[i]);
+  if (i == 0 || i == world_profile.size() || !(wave_height > 0.0f))
+    return {world_profile.begin(), world_profile.end()};
+  const Vec2f a = world_profile[i - 1], b = world_profile[i];
+  const float t = b.x > a.x ? (keep_x - a.x) / (b.x - a.x) : 1.0f;
+  Vec2f p{keep_x, a.y + (b.y - a.y) * t};
+  out.push_back(p);
+  const float h = wave_height;
+  const auto go = [&](float dx, float dy) {
+    p = {p.x + dx * h, p.y + dy * h};
+    out.push_back(p);
+  };
+  go(8.0f, 0.8f);  // the beach face, 1:10
+  go(6.0f, 0.3f);  // the backshore
+  // Two dunes, rounded (a raised cosine in a few facets), no face steeper than about 1:2,
+  // the second lower and wider.
+  for (const auto [width, rise, fall] :
+       {std::array<float, 3>{12.0f, 1.5f, 0.8f}, {14.0f, 1.1f, 0.6f}}) {
+    constexpr int kFacets = 8;
+    float y_prev = 0.0f;
+    for (int k = 1; k <= kFacets; ++k) {
+      const float u = static_cast<float>(k) / kFacets;  // 0 .. 1 across the dune
+      // Up by `rise` over the first 40 %, down by `fall` over the rest, smoothly.
+      const float y = u < 0.4f
+                          ? rise * 0.5f * (1.0f - std::cos(3.14159265f * u / 0.4f))
+                          : rise - fall * 0.5f * (1.0f - std::cos(3.14159265f * (u - 0.4f) / 0.6f));
+      go(width / kFacets, y - y_prev);
+      y_prev = y;
+    }
+  }
+  return out;
 }
 
 std::vector<Vec2f> continued_profile(std::span<const Vec2f> world_profile, float step,

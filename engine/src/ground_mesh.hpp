@@ -32,6 +32,14 @@ void build_ground_mesh(std::span<const Vec2f> profile, float scale, float z_min,
 // a few dozen cells reach the horizon.
 std::vector<float> widening_breaks(float lo, float hi, float step, float reach, int inner);
 
+// The profile (world units) kept where the water reaches (x <= keep_x: the highest run-up)
+// and continued inland as a shore a game shows instead of a flume's end: a 1:10 beach face,
+// a gentle backshore and two rounded dunes (sizes in wave heights, `wave_height` [m]), then
+// flat. The baked water never sees the difference. Unchanged when keep_x is not inside the
+// profile.
+std::vector<Vec2f> shore_profile(std::span<const Vec2f> world_profile, float keep_x,
+                                 float wave_height);
+
 // The profile (already in world units) continued flat beyond its first point by `reach`
 // (offshore) and beyond its last (inland), in widening steps.
 std::vector<Vec2f> continued_profile(std::span<const Vec2f> world_profile, float step, float reach);

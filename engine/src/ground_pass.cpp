@@ -52,7 +52,9 @@ void GroundPass::set_ground(const GroundDesc& ground) {
       world.push_back({p.x * ground.world_scale, p.y * ground.world_scale});
     const float step = ground.z_max - ground.z_min;
     const std::vector<float> z = widening_breaks(ground.z_min, ground.z_max, step, ground.reach, 1);
-    build_ground_mesh(continued_profile(world, step, ground.reach), 1.0f, z, vertices, indices);
+    build_ground_mesh(continued_profile(shore_profile(world, ground.run_up_x, ground.wave_height),
+                                        step, ground.reach),
+                      1.0f, z, vertices, indices);
   } else {
     build_ground_mesh(ground.profile, ground.world_scale, ground.z_min, ground.z_max, vertices,
                       indices);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 namespace breakwave::engine {
@@ -80,6 +81,14 @@ float offshore_edge(const Asset& asset) {
   return edge > -1e30f ? edge : 0.0f;
 }
 
+float run_up_edge(const Asset& asset) {
+  float edge = -std::numeric_limits<float>::infinity();
+  for (size_t f = 0; f < asset.frame_count(); ++f)
+    for (const Vec2f& p : asset.frame(f).outline) edge = std::max(edge, p.x);
+  return edge > -std::numeric_limits<float>::infinity() ? edge
+                                                        : std::numeric_limits<float>::infinity();
+}
+
 float shoreline_x(const Asset& asset, float still) {
   const std::span<const Vec2f> g = asset.ground_profile();
   for (size_t i = 1; i < g.size(); ++i)
@@ -111,6 +120,7 @@ GroundDesc world_ground(const Asset& asset, float scale, const WaveLandmarks& w)
   ground.ocean_inner_x = offshore_edge(asset) * scale;
   ground.wave_height = w.wave_height;
   ground.reach = 1000.0f * std::max(w.hi.x - w.lo.x, w.hi.z - w.lo.z);
+  ground.run_up_x = run_up_edge(asset) * scale;
   return ground;
 }
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/glm.hpp>
+#include <limits>
 
 namespace breakwave::engine::detail {
 namespace {
@@ -89,6 +90,30 @@ TEST(WorldMesh, ContinuedProfileExtendsBothEndsFlat) {
   EXPECT_FLOAT_EQ(c.back().x, 103.0f);
   EXPECT_FLOAT_EQ(c.back().y, 0.5f);
   for (size_t i = 1; i < c.size(); ++i) EXPECT_GT(c[i].x, c[i - 1].x);
+}
+
+TEST(WorldMesh, ShoreProfileKeepsTheWettedPartAndReplacesTheBerm) {
+  // A flume's end: a 1:5 beach, then a 1:2 berm; the water reaches x = 7.4.
+  const std::vector<Vec2f> p = {{0, -1}, {2, -1}, {7, 0}, {9, 1}};
+  const float h = 0.5f;
+  const std::vector<Vec2f> s = shore_profile(p, 7.4f, h);
+  ASSERT_GE(s.size(), 6u);
+  for (size_t i = 0; i < 3; ++i) EXPECT_EQ(s[i], p[i]);  // what the water sees is kept
+  EXPECT_FLOAT_EQ(s[3].x, 7.4f);
+  EXPECT_FLOAT_EQ(s[3].y, 0.2f);  // on the berm, where the run-up stops
+  // Then a 1:10 beach face instead of the 1:2 berm, and dunes a few wave heights high.
+  EXPECT_NEAR((s[4].y - s[3].y) / (s[4].x - s[3].x), 0.1f, 1e-5f);
+  float top = -1e9f;
+  for (size_t i = 1; i < s.size(); ++i) {
+    EXPECT_GT(s[i].x, s[i - 1].x);
+    EXPECT_LT(std::abs(s[i].y - s[i - 1].y), 0.55f * (s[i].x - s[i - 1].x)) << "no wall at " << i;
+    top = std::max(top, s[i].y);
+  }
+  EXPECT_GT(top, s[3].y + 2.0f * h);
+  EXPECT_LT(top, s[3].y + 6.0f * h);
+  // Nothing to replace when the water reaches the profile's end (or no run-up is known).
+  EXPECT_EQ(shore_profile(p, 9.5f, h), p);
+  EXPECT_EQ(shore_profile(p, std::numeric_limits<float>::infinity(), h), p);
 }
 
 }  // namespace

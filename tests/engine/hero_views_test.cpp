@@ -27,6 +27,17 @@ TEST(HeroViews, StillWaterWithoutSettingsIsTheMeanOffshoreHeight) {
   EXPECT_NEAR(still_water_level(*a), 0.0f, 0.02f);
 }
 
+TEST(HeroViews, RunUpEdgeIsTheOutlinesFarthestPoint) {
+  AssetData data = synthetic_asset(SyntheticWave{});
+  data.frames[3].outline.back().x += 0.25f;  // one frame's water runs farther up
+  const float expected = data.frames[3].outline.back().x;
+  const auto a = Asset::from_data(std::move(data)).value();
+  EXPECT_FLOAT_EQ(run_up_edge(*a), expected);
+  // The world's ground keeps the profile up to there (in world units).
+  const WaveLandmarks w;
+  EXPECT_FLOAT_EQ(world_ground(*a, 2.0f, w).run_up_x, 2.0f * expected);
+}
+
 TEST(HeroViews, PresetsLookAtTheWave) {
   WaveLandmarks w;
   w.lo = {0, -1, 0};

@@ -35,6 +35,10 @@ Overturn overturn_moment(const Asset& asset);
 // [m, asset units]: the ocean around the wave starts here.
 float offshore_edge(const Asset& asset);
 
+// The highest run-up: the largest x of any outline point over the segment [m, asset
+// units] (infinite for an asset without outlines). The ground beyond it is free to shape.
+float run_up_edge(const Asset& asset);
+
 // Where the ground profile first rises through the still-water level `still` going
 // shorewards [m, asset units]; the profile's last x when it never does.
 float shoreline_x(const Asset& asset, float still);

@@ -22,6 +22,7 @@
 #include <array>
 #include <cstdint>
 #include <glm/glm.hpp>
+#include <limits>
 #include <memory>
 #include <span>
 
@@ -75,6 +76,9 @@ struct GroundDesc {
   float wave_height = 1.0f;    // [m] world: scales the lip's crest cue, the foam's cells and
                                //   the swash edge's fade height (water.frag.glsl)
   float reach = 1.0e5f;        // [m] world
+  // [m] world: the highest run-up; with surroundings, the ground beyond it is a beach and
+  // dunes instead of the profile's end (ground_mesh.hpp shore_profile). Infinite: keep all.
+  float run_up_x = std::numeric_limits<float>::infinity();
 };
 
 // What the last upload()/draw() cost [ms] and drew.
