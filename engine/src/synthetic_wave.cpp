@@ -17,7 +17,8 @@ uint64_t mix(uint64_t x) {
   return x ^ (x >> 31);
 }
 float unit(uint64_t seed, uint64_t i, uint64_t channel) {
-  return static_cast<float>(mix(seed ^ mix(i * 8 + channel)) >> 40) / static_cast<float>(1ull << 24);
+  return static_cast<float>(mix(seed ^ mix(i * 8 + channel)) >> 40) /
+         static_cast<float>(1ull << 24);
 }
 
 // The still-water shoreline: where the beach slope crosses y = 0.
@@ -34,8 +35,10 @@ struct Crest {
 Crest crest_at(const SyntheticWave& w, float z, double t) {
   const float travel = 0.4f * (shore_x(w) - w.x_min);
   const double phase = std::fmod(static_cast<double>(w.speed) * t, static_cast<double>(travel));
-  const float sway = 0.04f * (w.x_max - w.x_min) * std::sin(2.0f * kPi * 1.5f * (z - w.z_min) / (w.z_max - w.z_min));
-  return {w.x_min + 0.25f * (shore_x(w) - w.x_min) + static_cast<float>(phase) + sway, 0.12f * (w.x_max - w.x_min)};
+  const float sway = 0.04f * (w.x_max - w.x_min) *
+                     std::sin(2.0f * kPi * 1.5f * (z - w.z_min) / (w.z_max - w.z_min));
+  return {w.x_min + 0.25f * (shore_x(w) - w.x_min) + static_cast<float>(phase) + sway,
+          0.12f * (w.x_max - w.x_min)};
 }
 
 // Height above still water: a crest with a gentle back and a steep front (sech^2 shapes).
@@ -65,7 +68,8 @@ void make_synthetic_frame(const SyntheticWave& w, double t, FrameGeometry& out) 
       const float gz = (height(w, x, z + e, t) - height(w, x, z - e, t)) / (2.0f * e);
       const float len = std::sqrt(gx * gx + 1.0f + gz * gz);
       const float foam = std::clamp((std::abs(gx) - 0.35f) * 2.5f, 0.0f, 1.0f);
-      out.vertices[static_cast<size_t>(k) * m + i] = {x, y, z, -gx / len, 1.0f / len, -gz / len, foam};
+      out.vertices[static_cast<size_t>(k) * m + i] = {x,          y,         z,   -gx / len,
+                                                      1.0f / len, -gz / len, foam};
     }
   }
   // Two triangles per grid cell, counter-clockwise seen from above (+y).
@@ -84,7 +88,8 @@ void make_synthetic_frame(const SyntheticWave& w, double t, FrameGeometry& out) 
     const float ahead = 0.4f * c.width * unit(w.seed, s, 1);
     const float rise = w.height * (0.9f + 0.6f * unit(w.seed, s, 2) - ahead / c.width);
     const float size = 0.01f + 0.02f * unit(w.seed, s, 3);
-    out.sprites[s] = {c.position + ahead, rise, z, size, 1.0f, 1.0f, 1.0f, 0.35f + 0.4f * unit(w.seed, s, 4)};
+    out.sprites[s] = {
+        c.position + ahead, rise, z, size, 1.0f, 1.0f, 1.0f, 0.35f + 0.4f * unit(w.seed, s, 4)};
   }
   out.stats = {};
   out.stats.lines_total = n;
@@ -119,17 +124,25 @@ AssetData synthetic_asset(const SyntheticWave& w, uint32_t frames, uint32_t samp
     AssetFrame& frame = data.frames[f];
     frame.outline.resize(samples);
     for (uint32_t i = 0; i < samples; ++i) {
-      const float x = w.x_min + (x_end - w.x_min) * static_cast<float>(i) / static_cast<float>(samples - 1);
+      const float x =
+          w.x_min + (x_end - w.x_min) * static_cast<float>(i) / static_cast<float>(samples - 1);
       const float u = 0.5f + 0.5f * std::cos(2.0f * kPi * ((x - w.x_min) / wavelength - phase));
       frame.outline[i] = {x, w.height * (u * u * u * u - 0.25f)};  // steep crests, flat troughs
     }
-    // Splash candidates just ahead of each crest (two crests in view), ids stable per slot.
+    // Splash candidates thrown off the front of each crest (two crests in view), ids stable
+    // per slot. Each slot's n/n0 falls from 1.0 to 0.6 once per segment (at its own phase)
+    // and its speed is well above the runtime's min_speed, so every line's threshold in
+    // [0.8, 0.95] is crossed between two stored frames once per segment: real spray births
+    // under the stateless spray rules, not candidates that are never born.
     for (uint32_t crest = 0; crest < 2; ++crest) {
       const float cx = w.x_min + wavelength * (static_cast<float>(crest) + phase);
       for (uint32_t j = 0; j < 12; ++j) {
-        const float jitter = unit(w.seed, crest * 12 + j, 5);
-        frame.splash.push_back({crest * 12 + j, cx + 0.02f * static_cast<float>(j % 4), w.height * (0.7f + 0.2f * jitter),
-                                0.5f + 0.3f * jitter, 1.0f + 1.5f * jitter});
+        const uint32_t slot = crest * 12 + j;
+        const float jitter = unit(w.seed, slot, 5);
+        const float age = std::fmod(phase + unit(w.seed, slot, 6), 1.0f);  // 0 .. 1
+        frame.splash.push_back({slot, cx + 0.02f * static_cast<float>(j % 4),
+                                w.height * (0.7f + 0.2f * jitter), 1.0f - 0.4f * age,
+                                1.0f + 1.5f * jitter, 0.6f + 0.8f * unit(w.seed, slot, 7)});
       }
     }
   }
@@ -139,7 +152,10 @@ AssetData synthetic_asset(const SyntheticWave& w, uint32_t frames, uint32_t samp
 std::vector<Vec2f> synthetic_ground_profile(const SyntheticWave& w) {
   const float toe = w.x_min + 0.6f * (w.x_max - w.x_min);
   // Past the shoreline the slope rises to a quarter of the depth above still water.
-  return {{w.x_min - 0.5f, -w.depth}, {toe, -w.depth}, {w.x_max, 0.25f * w.depth}, {w.x_max + 0.5f, 0.25f * w.depth}};
+  return {{w.x_min - 0.5f, -w.depth},
+          {toe, -w.depth},
+          {w.x_max, 0.25f * w.depth},
+          {w.x_max + 0.5f, 0.25f * w.depth}};
 }
 
 }  // namespace breakwave::engine

@@ -143,5 +143,38 @@ TEST(EngineHeroView, NoBackgroundBelowTheHorizonInTheShoreView) {
   EXPECT_GT(background_below_horizon(image, camera), kWidth);
 }
 
+// Pixels where `with` is near the spray's colour (white) and `without` is not: each channel
+// at least 170, and moved at least a quarter of the way from `without` towards white in
+// every channel (a soft sprite over the bright sky moves it less than over water).
+int spray_pixels(const Image& with, const Image& without) {
+  int count = 0;
+  for (int row = 0; row < kHeight; ++row)
+    for (int col = 0; col < kWidth; ++col) {
+      const uint8_t* a = with.pixel(col, row);
+      const uint8_t* b = without.pixel(col, row);
+      bool spray = true;
+      for (int c = 0; c < 3; ++c)
+        spray = spray && a[c] >= 170 && 4 * (a[c] - b[c]) >= 255 - b[c] && a[c] > b[c];
+      count += spray ? 1 : 0;
+    }
+  return count;
+}
+
+TEST(EngineHeroView, SyntheticAssetThrowsSprayThatIsDrawn) {
+  HeroScene scene(true);
+  ASSERT_TRUE(scene.error.empty()) << scene.error;
+  Image with, without;
+  ASSERT_TRUE(scene.render(HeroView::shore, with).ok());
+  // The runtime's stateless spray rules give births on the synthetic asset...
+  ASSERT_GT(scene.geometry.sprites.size(), 50u);
+  // ...and the spray pass draws them: white where the same frame without spray is not.
+  scene.renderer->toggles().spray = false;
+  ASSERT_TRUE(scene.render(HeroView::shore, without).ok());
+  const int drawn = spray_pixels(with, without);
+  EXPECT_GT(drawn, 100) << "spray sprites should show as white pixels over the crest";
+  // The measure can fail: two frames without spray have no spray pixels.
+  EXPECT_EQ(spray_pixels(without, without), 0);
+}
+
 }  // namespace
 }  // namespace breakwave::engine::test
