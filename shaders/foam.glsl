@@ -57,7 +57,8 @@ float foam_value_noise(vec2 p) {
 // For the vertex foam `amount` at world point `p`: (fraction of the pixel that is foam,
 // its brightness: 1 deep in the foam, less at its rims).
 vec2 foam_cover(float amount, vec3 p) {
-  if (amount <= 0.01) return vec2(0.0);
+  // Below 0.12 the lace below has no width anywhere (cover < 0.19): skip the pattern.
+  if (amount <= 0.12) return vec2(0.0);
   // Streaks along the flow (x); the lip and the bore are steep: fold the height in.
   vec2 q = vec2((p.x + 0.7 * p.y) * 0.7, p.z) * u_foam_scale;
   float pixel = length(fwidth(q));  // cells per pixel
@@ -71,13 +72,13 @@ vec2 foam_cover(float amount, vec3 p) {
   float width = (1.1 * a * a - 0.04) * (0.6 + 0.8 * cell.z);  // none under a ~ 0.2
   float soft = 0.06 + pixel;
   float pattern = 1.0 - smoothstep(width - soft, width + soft, border);
-  // Brighter deep inside the lace (thicker foam), bubbly texture at a finer scale.
+  // Brighter deep inside the lace (thicker foam), each cell a little different.
   float inside = clamp((width - border) / max(width, 1e-3), 0.0, 1.0);
-  float bubbles = mix(foam_value_noise(q * 4.0), 0.5, smoothstep(0.06, 0.15, pixel));
-  float shade = (0.72 + 0.28 * inside) * (0.9 + 0.1 * bubbles);
+  float shade = (0.72 + 0.28 * inside) * (0.9 + 0.1 * cell.z);
   // The mean of the pattern, what a pixel covering many cells sees.
   float far = smoothstep(0.25, 0.6, pixel);
-  return vec2(mix(pattern, amount * (0.3 + 0.5 * amount), far), mix(shade, 0.85, far));
+  float mean = 0.8 * smoothstep(0.12, 1.0, amount);
+  return vec2(mix(pattern, mean, far), mix(shade, 0.85, far));
 }
 
 // Foam's own colour: bubbles scatter light many times, so foam is bright white from every

@@ -11,8 +11,8 @@
 // 41-47 ms CPU per 100k-triangle frame at 1280x720).
 // The wave's water fades out where it is thin above the ground profile (the swash film on
 // the sand): its edge follows a height above the ground, not the end of each line's
-// outline, and a band of wet, darker sand lies under the thinnest film. The output's
-// alpha carries that fade (the pass blends); the ocean is opaque.
+// outline, and a band of wet, darker sand lies under the thinnest film. The refracting
+// path mixes in what lies behind itself; the lean one has no copy of it and blends.
 in vec4 v_world_foam;  // xyz: world position, w: foam
 in vec3 v_normal;
 uniform samplerCube u_sky;
@@ -34,6 +34,7 @@ uniform float u_ground[kGroundSamples];  // ground profile height [m] at evenly 
 // (x of the first sample [m], samples per metre, film height where the fade starts [m],
 // 1 / the fade's height [1/m])
 uniform vec4 u_ground_x;
+uniform float u_swash_x;  // [m] seaward of this x the water is never thin over the ground
 #endif
 out vec4 o_color;
 
@@ -128,11 +129,20 @@ void main() {
   // The swash edge: as the water thins towards the ground it goes from opaque to a dark
   // veil (wet sand seen through a film) to nothing. The outlines are the tops of the
   // bake's particles, so they end a few particle sizes above the ground: the fade starts
-  // above it, and its edge is a height above the ground, not the end of each line.
-  float film = (v_world.y - ground_height(v_world.x) - u_ground_x.z) * u_ground_x.w;
-  float body_alpha = smoothstep(0.3, 1.0, film);
-  float alpha = mix(0.4 * smoothstep(0.0, 0.3, film), 1.0, body_alpha);
-  color = mix(vec3(0.09, 0.07, 0.05), color, body_alpha);
-  o_color = vec4(color, alpha);
+  // above it, and its edge is a height above the ground, not the end of each line. Only
+  // shoreward of u_swash_x can the film be that thin (the rest skips the lookup).
+  float alpha = 1.0;
+  if (v_world.x > u_swash_x) {
+    float film = (v_world.y - ground_height(v_world.x) - u_ground_x.z) * u_ground_x.w;
+    float body_alpha = smoothstep(0.3, 1.0, film);
+    alpha = mix(0.4 * smoothstep(0.0, 0.3, film), 1.0, body_alpha);
+    color = mix(vec3(0.09, 0.07, 0.05), color, body_alpha);
+#ifndef BREAKWAVE_LEAN_WATER
+    // Over what lies behind, here rather than by blending (which would cost every pixel).
+    color = mix(texture(u_scene_color, gl_FragCoord.xy * u_inv_viewport).rgb, color, alpha);
+    alpha = 1.0;
+#endif
+  }
+  o_color = vec4(color, alpha);  // the lean path blends
 #endif
 }

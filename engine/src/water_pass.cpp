@@ -56,6 +56,7 @@ Status WaterPass::create(const RendererSettings& s) {
     p.foam_scale = loc("u_foam_scale");
     p.ground = loc("u_ground");  // -1 in the flat ocean's programs
     p.ground_x = loc("u_ground_x");
+    p.swash_x = loc("u_swash_x");
     glUseProgram(p.id);  // what is fixed at create
     glUniform3fv(loc("u_sun_dir"), 1, glm::value_ptr(sun));
     glUniform3fv(loc("u_sun_color"), 1, glm::value_ptr(s.sun_color));
@@ -114,11 +115,22 @@ void WaterPass::set_world(const GroundDesc& ground) {
       height[static_cast<size_t>(i)] = (a.y + (b.y - a.y) * t) * scale;
     }
   }
+  // The film can be thinner than the fade only where the ground is within reach of the
+  // lowest water (a trough, taken as a wave height below still water): from one sample
+  // seaward of the first such sample on.
+  const float reach = still_water_y_ - (1.0f + kSwashStart + kSwashFade) * wave_height_;
+  float swash_x = 1.0e30f;  // none: no ground within reach
+  for (int i = 0; i < kGroundSamples; ++i)
+    if (height[static_cast<size_t>(i)] > reach) {
+      swash_x = x0 + (static_cast<float>(i) - 1.0f) / per_metre;
+      break;
+    }
   for (const Program* p : {&water_, &lean_}) {
     glUseProgram(p->id);
     glUniform1fv(p->ground, kGroundSamples, height.data());
     glUniform4f(p->ground_x, x0, per_metre, kSwashStart * wave_height_,
                 1.0f / (kSwashFade * wave_height_));
+    glUniform1f(p->swash_x, swash_x);
   }
   glUseProgram(0);
 }
@@ -188,9 +200,12 @@ void WaterPass::draw(const FrameContext& frame, const RenderToggles& toggles,
     return;
   }
   use(frame, toggles, inputs, false);
-  // The swash edge fades out (alpha); the colour buffer's alpha is kept.
-  glEnable(GL_BLEND);
-  glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  // The lean path's swash edge fades out by blending (the colour buffer's alpha is kept);
+  // the refracting one mixes in its copy of the scene.
+  if (!toggles.refraction) {
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  }
   mesh_.draw();
   glDisable(GL_BLEND);
   if (toggles.outlines) {

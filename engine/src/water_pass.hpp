@@ -45,7 +45,7 @@ class WaterPass {
   struct Program {
     GLuint id = 0;
     GLint view_proj = -1, view = -1, eye = -1, sun_dir = -1, inv_viewport = -1, depth_params = -1,
-          crest = -1, foam_scale = -1, ground = -1, ground_x = -1;
+          crest = -1, foam_scale = -1, ground = -1, ground_x = -1, swash_x = -1;
   };
   void draw_lines(const FrameContext& frame, float r, float g, float b) const;
 
