@@ -31,7 +31,9 @@ std::vector<Vec2f> synthetic_ground_profile(const SyntheticWave& wave);
 
 // A small loopable 2D asset for the runtime to expand: `frames` stored frames of a
 // periodic train of steep crests (period = the whole segment, so the loop is seamless),
-// `samples` outline vertices each, splash candidates riding the crests with stable ids.
+// `samples` outline vertices each, splash candidates riding the crests with stable ids
+// (each one's n/n0 falls through the runtime's spray thresholds once per segment, so the
+// runtime throws spray from them).
 // Uses x_min, x_max, depth, height and seed of `wave`; lines and z are the runtime's.
 AssetData synthetic_asset(const SyntheticWave& wave, uint32_t frames = 48, uint32_t samples = 200);
 
