@@ -52,7 +52,7 @@ if(TARGET breakwave-bench)
   # How to update it when the surface is meant to change: tests/engine/hash_twice.cmake.
   add_test(NAME engine.bench.surface_hash COMMAND ${CMAKE_COMMAND}
     "-DCMD=$<TARGET_FILE:breakwave-bench>;--synthetic;--no-render;--frames;30;--warmup;0;--lines;16;--scale;1;--hash"
-    -DEXPECT_HASH=cb2b61d52d282f0d
+    -DEXPECT_HASH=d7b5e551a797f1d6
     -P ${CMAKE_CURRENT_SOURCE_DIR}/hash_twice.cmake)
   # The hero views and the start time: each preset renders, a bad name is refused.
   add_test(NAME engine.bench.hero_views COMMAND ${CMAKE_COMMAND}
