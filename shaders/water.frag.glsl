@@ -132,8 +132,10 @@ void main() {
   // above it, and its edge is a height above the ground, not the end of each line. Only
   // shoreward of u_swash_x can the film be that thin (the rest skips the lookup).
   float alpha = 1.0;
-  if (v_world.x > u_swash_x) {
-    float film = (v_world.y - ground_height(v_world.x) - u_ground_x.z) * u_ground_x.w;
+  float film = v_world.x > u_swash_x
+                   ? (v_world.y - ground_height(v_world.x) - u_ground_x.z) * u_ground_x.w
+                   : 1.0;
+  if (film < 1.0) {
     float body_alpha = smoothstep(0.3, 1.0, film);
     alpha = mix(0.4 * smoothstep(0.0, 0.3, film), 1.0, body_alpha);
     color = mix(vec3(0.09, 0.07, 0.05), color, body_alpha);
