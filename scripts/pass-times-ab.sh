@@ -3,7 +3,7 @@
 #   scripts/pass-times-ab.sh OLD_BENCH NEW_BENCH [ROUNDS] [ASSET] [EXTRA BENCH OPTIONS...]
 # Each run: 1280x720, 256 lines, 20 frames after 5 of warm-up, --pass-times, at the moment of
 # overturning. Prints, per view and binary, the median over the rounds of each run's median
-# wall time of the water, spray and ocean passes and the whole frame [ms], the CPU time per
+# wall time of the ground, water, spray and ocean passes and the whole frame [ms], the CPU time per
 # frame of all threads (llvmpipe's included; less swayed by other load) [ms], with the load
 # average seen (the machine is shared: compare the two columns of one call, not calls).
 set -euo pipefail
@@ -24,7 +24,7 @@ done
 python3 - "$out" "$rounds" <<'PY'
 import json, statistics, sys
 out, rounds = sys.argv[1], int(sys.argv[2])
-keys = ["pass_water", "pass_spray", "pass_ocean", "frame", "cpu"]
+keys = ["pass_ground", "pass_water", "pass_spray", "pass_ocean", "frame", "cpu"]
 print("view       binary  " + "  ".join(f"{k:>11}" for k in keys))
 for view in ["overview", "shore", "crest"]:
     for side in ["old", "new"]:
