@@ -12,13 +12,13 @@
 namespace breakwave::engine {
 
 struct SyntheticWave {
-  uint32_t lines = 64;            // along z
-  uint32_t samples = 128;         // vertices per line along x
+  uint32_t lines = 64;     // along z
+  uint32_t samples = 128;  // vertices per line along x
   float x_min = 0.0f, x_max = 3.0f;
   float z_min = 0.0f, z_max = 2.0f;
-  float depth = 0.4f;             // still-water depth at x_min [m]; the surface is y = 0
-  float height = 0.15f;           // crest height [m]
-  float speed = 0.6f;             // crest speed [m/s]
+  float depth = 0.4f;    // still-water depth at x_min [m]; the surface is y = 0
+  float height = 0.15f;  // crest height [m]
+  float speed = 0.6f;    // crest speed [m/s]
   uint32_t sprites = 400;
   uint64_t seed = 1;
 };
