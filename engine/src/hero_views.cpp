@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace breakwave::engine {
 
@@ -37,6 +38,14 @@ float offshore_edge(const Asset& asset) {
   return edge > -1e30f ? edge : 0.0f;
 }
 
+float run_up_edge(const Asset& asset) {
+  float edge = -std::numeric_limits<float>::infinity();
+  for (size_t f = 0; f < asset.frame_count(); ++f)
+    for (const Vec2f& p : asset.frame(f).outline) edge = std::max(edge, p.x);
+  return edge > -std::numeric_limits<float>::infinity() ? edge
+                                                        : std::numeric_limits<float>::infinity();
+}
+
 float shoreline_x(const Asset& asset, float still) {
   const std::span<const Vec2f> g = asset.ground_profile();
   for (size_t i = 1; i < g.size(); ++i)
@@ -55,9 +64,12 @@ WaveLandmarks wave_landmarks(const Asset& asset, float scale, const FrameGeometr
   w.wave_height = height > 0.0f ? height * scale : std::max(w.hi.y - w.still_water_y, 0.01f);
   const float shore = shoreline_x(asset, still);
   w.shore_x = shore * scale;
-  w.shore_y = w.still_water_y;  // the highest ground a little up the beach: the eye stands above it
+  // The highest ground a little up the beach: the eye stands above it. Only the baked ground
+  // the water reaches counts: beyond the run-up the engine draws its own shore (ground_mesh).
+  w.shore_y = w.still_water_y;
+  const float up_beach = std::min(shore + 1.5f * w.wave_height / scale, run_up_edge(asset));
   for (const Vec2f& p : asset.ground_profile())
-    if (p.x <= shore + 1.5f * w.wave_height / scale) w.shore_y = std::max(w.shore_y, p.y * scale);
+    if (p.x <= up_beach) w.shore_y = std::max(w.shore_y, p.y * scale);
   return w;
 }
 
@@ -68,6 +80,7 @@ GroundDesc world_ground(const Asset& asset, float scale, const WaveLandmarks& w)
   ground.ocean_inner_x = offshore_edge(asset) * scale;
   ground.wave_height = w.wave_height;
   ground.reach = 1000.0f * std::max(w.hi.x - w.lo.x, w.hi.z - w.lo.z);
+  ground.run_up_x = run_up_edge(asset) * scale;
   return ground;
 }
 

@@ -12,13 +12,13 @@
 namespace breakwave::engine {
 
 struct SyntheticWave {
-  uint32_t lines = 64;            // along z
-  uint32_t samples = 128;         // vertices per line along x
+  uint32_t lines = 64;     // along z
+  uint32_t samples = 128;  // vertices per line along x
   float x_min = 0.0f, x_max = 3.0f;
   float z_min = 0.0f, z_max = 2.0f;
-  float depth = 0.4f;             // still-water depth at x_min [m]; the surface is y = 0
-  float height = 0.15f;           // crest height [m]
-  float speed = 0.6f;             // crest speed [m/s]
+  float depth = 0.4f;    // still-water depth at x_min [m]; the surface is y = 0
+  float height = 0.15f;  // crest height [m]
+  float speed = 0.6f;    // crest speed [m/s]
   uint32_t sprites = 400;
   uint64_t seed = 1;
 };
@@ -31,7 +31,9 @@ std::vector<Vec2f> synthetic_ground_profile(const SyntheticWave& wave);
 
 // A small loopable 2D asset for the runtime to expand: `frames` stored frames of a
 // periodic train of steep crests (period = the whole segment, so the loop is seamless),
-// `samples` outline vertices each, splash candidates riding the crests with stable ids.
+// `samples` outline vertices each, splash candidates riding the crests with stable ids
+// (each one's n/n0 falls through the runtime's spray thresholds once per segment, so the
+// runtime throws spray from them).
 // Uses x_min, x_max, depth, height and seed of `wave`; lines and z are the runtime's.
 AssetData synthetic_asset(const SyntheticWave& wave, uint32_t frames = 48, uint32_t samples = 200);
 
