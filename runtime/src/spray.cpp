@@ -37,6 +37,41 @@ Uniform3 uniform3(uint64_t h) {
           float(uint32_t(h >> 1) & 0x1fffffu) * kUnit};
 }
 
+// Ballistic flight with linear drag c, v' = -g - c v, after `age` seconds, for every sprite
+// born at the same tick: the velocity decays by `decay`, a start velocity v carries it
+// v * reach, gravity pulls it y_fall down and vy_drop off its vertical speed.
+struct Flight {
+  float decay, reach, y_fall, vy_drop;
+};
+Flight flight(float age, float c) {
+  if (!(c > 1e-4f)) return {1, age, 0.5f * kGravity * age * age, kGravity * age};
+  const float decay = std::exp(-c * age), reach = (1 - decay) / c;
+  return {decay, reach, kGravity * (age - reach) / c, kGravity / c * (1 - decay)};
+}
+
+// The latest age [s] at which h(a) = v reach(a) - y_fall(a) + h0 (the flight's height above
+// a level, in double) is still >= 0, within [0, limit]; -1 when it never is. h is concave, or
+// decreasing throughout, so {h >= 0} is an interval and its end lies past the apex.
+double last_age_above(double v, double h0, double c, double limit) {
+  const double g = kGravity;
+  const bool drag = c > double(1e-4f);  // as flight() decides
+  const auto h = [&](double a) {
+    if (!drag) return h0 + v * a - 0.5 * g * a * a;
+    const double reach = -std::expm1(-c * a) / c;
+    return h0 + v * reach - g * (a - reach) / c;
+  };
+  const double apex =
+      v <= 0 ? 0.0 : std::min(limit, drag ? std::log1p(c * v / g) / c : v / g);  // h' = 0
+  if (h(apex) < 0) return -1;
+  if (h(limit) >= 0) return limit;
+  double lo = apex, hi = limit;  // h(lo) >= 0 > h(hi), h decreasing between
+  for (int i = 0; i < 64; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (h(mid) >= 0 ? lo : hi) = mid;
+  }
+  return hi;
+}
+
 // One live sprite, asset units, relative to its line (z offset).
 struct Sprite {
   float x, y, dz;
@@ -79,6 +114,19 @@ uint32_t spray_sprites_for_speed(const SpraySettings& s, float speed) {
   return uint32_t(std::min<double>(s.max_sprites_per_particle, 1.0 + std::min(extra, 1e6)));
 }
 
+float sprite_max_age(const SpraySettings& s, float y, float vy, float still_water) {
+  // A sprite dies once below both its start height y0 and still water; with its kick, its
+  // vertical speed is below vy + spread_speed and y0 below y + spread / 2. Below those bounds'
+  // flight every sprite is dead: past the later of the two ends no sprite is alive.
+  const double v = double(vy) + s.spread_speed, top = double(y) + 0.5 * double(s.spread);
+  const double limit = s.lifespan_max;
+  const double above_start = last_age_above(v, 0, s.drag, limit);
+  const double above_water = last_age_above(v, top - still_water, s.drag, limit);
+  const double last = std::max({0.0, above_start, above_water});
+  // A margin for the float arithmetic of the flight (far under a tick: 1 % and 2 ms).
+  return float(std::min(limit, last * 1.01 + 2e-3));
+}
+
 Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Asset& asset,
                                         uint32_t lines, uint64_t seed, const Placement& placement) {
   if (Status st = validate_spray_settings(settings); !st.ok()) return st;
@@ -119,10 +167,26 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Ass
         if (!(p.density_ratio < settings.threshold_max && prev >= settings.threshold_min &&
               p.density_ratio < prev))
           continue;
-        s.sources_.push_back({p.id, p.x, p.y, p.vx, p.vy, p.density_ratio, prev});
+        s.sources_.push_back({p.id, p.x, p.y, p.vx, p.vy, p.density_ratio, prev,
+                              spray_sprites_for_speed(settings, std::hypot(p.vx, p.vy)),
+                              sprite_max_age(settings, p.y, p.vy, s.floor_y_)});
       }
     }
     s.first_[F] = uint32_t(s.sources_.size());
+    // Frames without sources up to each frame (round the loop), at most 255.
+    s.empty_run_.assign(F, 0);
+    for (size_t pass = 0; pass < 2; ++pass)
+      for (size_t f = 0; f < F; ++f) {
+        const uint32_t before = s.empty_run_[(f + F - 1) % F];
+        s.empty_run_[f] =
+            s.first_[f + 1] > s.first_[f] ? 0 : uint8_t(std::min<uint32_t>(before + 1, 255));
+      }
+    // The window a build walks: back to the oldest birth that may still have a sprite in the air.
+    float oldest = 0;
+    for (const Source& src : s.sources_) oldest = std::max(oldest, src.max_age);
+    const double ticks_per_second = placement.time_scale / placement.tick_seconds;
+    s.history_ticks_ =
+        std::min(s.history_ticks_, uint32_t(std::ceil(double(oldest) * ticks_per_second)) + 1);
     return s;
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "out of memory creating spray sources");
@@ -137,32 +201,36 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
   const float threshold = thresholds_[line];
   const uint32_t F = sampler.settings().frames;
   const double asset_per_tick = placement_.tick_seconds / placement_.time_scale;
-  const float c = st.drag;
-  LineSampler::Cursor cur = sampler.cursor(line, tick > history_ticks_ ? tick - history_ticks_ : 0);
+  const uint64_t start = tick > history_ticks_ ? tick - history_ticks_ : 0;
+  LineSampler::Cursor cur = sampler.cursor(line, start);
+  // A line that passes no stored frame with sources in the window shows nothing: known from its
+  // first and last frame when the window cannot go round the loop (noise <= 1 + amplitude).
+  const LineSamplerSettings& ls = sampler.settings();
+  if (double(tick - start) * ls.ds * (1.0 + double(ls.noise.amplitude)) + 2 < double(F)) {
+    const uint32_t last =
+        tick == sampler.tick() ? sampler.frame(line) : sampler.frame_at(line, tick);
+    if (sources_after(cur.frame(), last) == 0) return;
+  }
   while (cur.tick() < tick) {
     const uint32_t from = cur.frame();
     cur.next();
     const uint32_t to = cur.frame();
     if (to == from) continue;
+    // Births in each stored frame passed on the way (the last few when a line races).
+    const uint32_t passed = std::min(to > from ? to - from : to + F - from, kMaxBirthFramesPerTick);
+    if (passed <= empty_run_[to]) continue;  // no sources in any of them
     const uint64_t born = cur.tick();
     const float age = float(double(tick - born) * asset_per_tick);  // [s] asset time
-    // Ballistic with linear drag c, v' = -g - c v: the same flight for every sprite born now.
-    float decay = 1, reach = age, y_fall = 0.5f * kGravity * age * age, vy_drop = kGravity * age;
-    if (c > 1e-4f) {
-      decay = std::exp(-c * age);
-      reach = (1 - decay) / c;
-      y_fall = kGravity * (age - reach) / c;
-      vy_drop = kGravity / c * (1 - decay);
-    }
-    // Births in each stored frame passed on the way (the last few when a line races).
-    const uint32_t passed = std::min((to + F - from) % F, kMaxBirthFramesPerTick);
+    bool flying = false;
+    Flight fl{};  // the same flight for every sprite born now, computed once it is needed
     for (uint32_t back = passed; back-- > 0;) {
-      const uint32_t f = (to + F - back) % F;
+      const uint32_t f = to >= back ? to - back : to + F - back;
       for (const Source& src : sources(f)) {
+        if (age > src.max_age) continue;  // every sprite of it is back in the water
         if (!(src.density_ratio < threshold) || src.previous_density_ratio < threshold) continue;
+        if (!flying) fl = flight(age, st.drag), flying = true;
         const uint64_t event = detail::hash64(seed_, line, uint64_t(f) << 32 | src.id, born);
-        const uint32_t n = spray_sprites_for_speed(st, std::hypot(src.vx, src.vy));
-        for (uint32_t m = 0; m < n; ++m) {
+        for (uint32_t m = 0; m < src.sprites; ++m) {
           const uint64_t h1 = detail::mix64(event + (m + 1) * 0x9e3779b97f4a7c15ull);
           const Uniform3 life = uniform3(h1);
           const float lifespan = st.lifespan_min + life.a * (st.lifespan_max - st.lifespan_min);
@@ -173,16 +241,16 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
           const float vy = src.vy + st.spread_speed * (2 * kick.b - 1);
           const float vz = st.spread_speed * (2 * kick.c - 1);
           const float y0 = src.y + st.spread * (at.b - 0.5f);
-          const float y = y0 + vy * reach - y_fall;
+          const float y = y0 + vy * fl.reach - fl.y_fall;
           if (y < std::min(y0, floor_y_)) continue;  // back in the water
           Sprite sp;
-          sp.x = src.x + st.spread * (at.a - 0.5f) + vx * reach;
+          sp.x = src.x + st.spread * (at.a - 0.5f) + vx * fl.reach;
           sp.y = y;
           // The line stands for the crest over one spacing: start anywhere across it.
-          sp.dz = placement_.line_spacing * (at.c - 0.5f) + vz * reach;
-          sp.vx = vx * decay;
-          sp.vy = vy * decay - vy_drop;
-          sp.vz = vz * decay;
+          sp.dz = placement_.line_spacing * (at.c - 0.5f) + vz * fl.reach;
+          sp.vx = vx * fl.decay;
+          sp.vy = vy * fl.decay - fl.vy_drop;
+          sp.vz = vz * fl.decay;
           sp.size = 0.5f + life.b;                                   // 0.5 .. 1.5 x size
           sp.alpha = (0.5f + 0.5f * life.c) * (1 - age / lifespan);  // fades as it dies
           visit(sp);

@@ -13,8 +13,12 @@
 // leave no rows) and velocity kick (in x, y and z), hashed from (seed, line, particle, tick).
 // Flight: from then on a sprite flies alone, ballistic from the source's velocity with linear
 // drag, until its lifespan ends or it falls back below the still water (and its birth height).
-// A build walks each built line's last history_ticks() ticks (the longest lifespan) with the
-// sampler's O(1) cursor, so the cost is bounded by settings, not by how long the wave has run.
+// A build walks each built line's last history_ticks() ticks (the longest lifespan, or less
+// when every source's sprites are back in the water sooner) with the sampler's O(1) cursor, so
+// the cost is bounded by settings, not by how long the wave has run. The walk visits only the
+// ticks that pass a stored frame with sources (a prefix count per tick) and the sources still
+// young enough to have a sprite in the air (Source::max_age), so what it skips is exactly what
+// would have given no sprite.
 #pragma once
 
 #include <cstdint>
@@ -33,6 +37,9 @@ Status validate_spray_settings(const SpraySettings& s);
 
 // Sprites one source particle becomes at this speed: 1 + floor(speed * sprites_per_speed), capped.
 uint32_t spray_sprites_for_speed(const SpraySettings& s, float speed);
+// [s] asset time: past this age every sprite of a source at height y [m] moving up at vy
+// [m/s] is back in the water (below its start and still_water), or dead by its lifespan.
+float sprite_max_age(const SpraySettings& s, float y, float vy, float still_water);
 
 // The most stored frames a line may pass in one tick that still give births (a faster line
 // skips the births of the rest: it shows them too briefly to matter).
@@ -49,6 +56,10 @@ class SpraySystem {
     float x, y, vx, vy;
     float density_ratio;
     float previous_density_ratio;  // the same particle in the stored frame before; +inf if absent
+    uint32_t sprites;              // spray_sprites_for_speed of its speed
+    // [s] asset time: no sprite of this source is alive at an older age (a conservative bound
+    // of its flight above the water, at most lifespan_max), so older births are not visited.
+    float max_age;
   };
 
   struct Placement {
@@ -64,7 +75,8 @@ class SpraySystem {
   std::span<const Source> sources(uint32_t frame) const {
     return {sources_.data() + first_[frame], first_[frame + 1] - first_[frame]};
   }
-  // Ticks of history a build looks back: the longest lifespan.
+  // Ticks of history a build looks back: the longest flight of any source's sprites (at most
+  // the longest lifespan).
   uint32_t history_ticks() const { return history_ticks_; }
   // The sprites line k shows at `tick` (what emit_line writes).
   uint32_t count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const;
@@ -80,14 +92,23 @@ class SpraySystem {
   void for_each_sprite(const LineSampler& sampler, uint32_t line, uint64_t tick,
                        Visit&& visit) const;
 
+  // Sources in the stored frames after `from` up to `to` (forward, round the loop; none when
+  // from == to).
+  uint32_t sources_after(uint32_t from, uint32_t to) const {
+    const uint32_t F = uint32_t(first_.size()) - 1;
+    return from <= to ? first_[to + 1] - first_[from + 1]
+                      : first_[F] - first_[from + 1] + first_[to + 1];
+  }
+
   SpraySettings settings_;
   Placement placement_;
   uint64_t seed_ = 0;
   float floor_y_ = 0;  // still-water level [m] asset units
   uint32_t history_ticks_ = 0;
-  std::vector<float> thresholds_;  // per line
-  std::vector<Source> sources_;    // all frames, back to back
-  std::vector<uint32_t> first_;    // frame f: sources_[first_[f] .. first_[f + 1])
+  std::vector<float> thresholds_;   // per line
+  std::vector<Source> sources_;     // all frames, back to back
+  std::vector<uint32_t> first_;     // frame f: sources_[first_[f] .. first_[f + 1])
+  std::vector<uint8_t> empty_run_;  // frames f, f - 1, ... without sources (round the loop, <= 255)
 };
 
 }  // namespace breakwave

@@ -67,9 +67,9 @@ std::vector<SpraySprite> sprites(const Rig& r, uint32_t line, uint64_t tick) {
 }
 
 // A droplet that appears in frame 10 (absent before): born on the line that reaches frame 10.
-std::shared_ptr<const Asset> one_droplet(float density, float vx, float vy) {
-  AssetData d = flume({}, 40)->data();
-  for (uint32_t f = 10; f < 40; ++f)
+std::shared_ptr<const Asset> one_droplet(float density, float vx, float vy, uint32_t frames = 40) {
+  AssetData d = flume({}, frames)->data();
+  for (uint32_t f = 10; f < frames; ++f)
     d.frames[f].splash = {{7, 1.0f + 0.01f * float(f - 10), 0.5f, density, vx, vy}};
   return Asset::from_data(std::move(d)).value();
 }
@@ -164,6 +164,44 @@ TEST(Spray, SpritesFlyBallisticallyWithDragAndDieByLifespan) {
     amax = std::max(amax, sp.a);
   EXPECT_GT(smax, smin * 1.1f);
   EXPECT_GT(amax, amin * 1.05f);
+}
+
+// The walk skips births whose sprites are all back in the water (Source::max_age): a sprite
+// must still show on every tick it is in the air, and the bound must be close to the flight.
+TEST(Spray, SpritesShowUntilTheyFallBackIntoTheWater) {
+  for (const float drag : {0.0f, 1.0f}) {
+    for (const float vy : {-1.0f, 0.0f, 1.0f, 3.0f}) {
+      SpraySettings s;
+      s.spread_speed = 0;  // every sprite of the droplet flies the same flight
+      s.spread = 0;
+      s.drag = drag;
+      s.lifespan_min = s.lifespan_max = 1.5f;
+      // Born at frame 10 at y = 0.5 (still water 0.3), and again one loop (120 ticks) later.
+      auto a = one_droplet(0.1f, 1.0f, vy, 120);
+      const Rig r = make_rig(*a, s, 1);
+      const auto height = [&](double t) {  // v' = -g - c v from (0.5, vy), in double
+        if (drag == 0) return 0.5 + vy * t - 0.5 * 9.81 * t * t;
+        const double reach = (1 - std::exp(-drag * t)) / drag;
+        return 0.5 + vy * reach - 9.81 * (t - reach) / drag;
+      };
+      double last_airborne = 0;
+      for (uint32_t age = 0; age < 90; ++age) {
+        const double t = age * kTick, h = height(t);
+        const size_t n = sprites(r, 0, 10 + age).size();
+        if (std::fabs(h - 0.3) < 1e-4) continue;  // float and double may disagree here
+        EXPECT_EQ(n > 0, h > 0.3) << "drag " << drag << " vy " << vy << " age " << t;
+        if (h > 0.3) last_airborne = t;
+      }
+      const float bound = sprite_max_age(s, 0.5f, vy, 0.3f);
+      EXPECT_GE(bound, last_airborne) << "drag " << drag << " vy " << vy;
+      EXPECT_LE(bound, last_airborne * 1.01 + kTick + 3e-3) << "drag " << drag << " vy " << vy;
+    }
+  }
+  // A kick can only lengthen the flight bound; lifespans cap it.
+  SpraySettings s;
+  EXPECT_GE(sprite_max_age(s, 0.5f, 1.0f, 0.3f),
+            sprite_max_age(SpraySettings{.spread_speed = 0}, 0.5f, 1.0f, 0.3f));
+  EXPECT_EQ(sprite_max_age(s, 5.0f, 10.0f, 0.3f), s.lifespan_max);
 }
 
 TEST(Spray, BadSettingsAreRefused) {
