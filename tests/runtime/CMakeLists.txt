@@ -43,6 +43,12 @@ add_executable(lod_error lod_error.cpp)
 target_link_libraries(lod_error PRIVATE breakwave::runtime breakwave_runtime_synthetic breakwave_surface_error)
 breakwave_warnings(lod_error)
 
+# bench_build: a build's CPU time by phase over a fixed run of frames; scripts/build-ab.sh compiles
+# the same file against an older runtime (a measurement).
+add_executable(bench_build bench_build.cpp)
+target_link_libraries(bench_build PRIVATE breakwave::runtime breakwave_runtime_synthetic)
+breakwave_warnings(bench_build)
+
 # bench_create: create's time and peak memory on the crafted assets of issue 15 (a measurement).
 add_executable(bench_create bench_create.cpp)
 target_link_libraries(bench_create PRIVATE breakwave::runtime breakwave_synthetic_asset)

@@ -1,0 +1,104 @@
+// The CPU cost of one build, by phase, over a fixed run of frames: what scripts/build-ab.sh
+// compares between two revisions. Only public API that the runtime has had since asset format
+// 2.0 (b314e30), so the same file compiles against an older runtime.
+//
+//   bench_build ASSET|synthetic [FRAMES] [LINES]
+//
+// Builds LINES lines (256) at full quality (the default settings) with the camera of
+// bench_runtime, after a 240-frame warm-up, for FRAMES frames (480) of 1/60 s, each through
+// the job interface on this thread, timed in thread-CPU time (fair on a shared machine). The
+// frames are the same whatever the speed (unlike a benchmark that runs for a time), so two
+// revisions build the same surfaces and sprites. Prints the median over frames of the whole
+// build (begin_build .. end_build) and of each phase, in ms, and the mean sprite count.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <ctime>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "breakwave/wave_instance.hpp"
+#include "synthetic_asset.hpp"
+
+namespace {
+
+double thread_ms() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace breakwave;
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s ASSET|synthetic [FRAMES] [LINES]\n", argv[0]);
+    return 2;
+  }
+  const std::string which = argv[1];
+  const int frames = argc > 2 ? std::atoi(argv[2]) : 480;
+  std::shared_ptr<const Asset> asset;
+  if (which == "synthetic") {
+    asset = testing::make_synthetic_asset();
+  } else {
+    auto r = Asset::load_file(which);
+    if (!r) {
+      std::fprintf(stderr, "%s\n", r.status().message().c_str());
+      return 1;
+    }
+    asset = r.value();
+  }
+  WaveSettings s;
+  s.lines = argc > 3 ? uint32_t(std::atoi(argv[3])) : 256;
+  auto created = WaveInstance::create(asset, s);
+  if (!created) {
+    std::fprintf(stderr, "%s\n", created.status().message().c_str());
+    return 1;
+  }
+  WaveInstancePtr w = std::move(created).value();
+  FrameGeometry g;
+  View view;
+  view.eye = {3.0f, 1.5f, -1.0f};
+  for (int i = 0; i < 240; ++i) {
+    w->advance(1.0 / 60);
+    w->build(view, g);
+  }
+  BuildWorker worker = w->make_worker();
+  std::vector<double> build, phase[4];
+  double sprites = 0;
+  for (int i = 0; i < frames; ++i) {
+    w->advance(1.0 / 60);
+    double ms[4] = {};
+    const double t_begin = thread_ms();
+    double t = t_begin;
+    Result<BuildPlan> plan = w->begin_build(view, g);
+    if (!plan) {
+      std::fprintf(stderr, "%s\n", plan.status().message().c_str());
+      return 1;
+    }
+    for (uint32_t st = 0; st < plan->stage_count; ++st) {
+      w->run_stage(st, 0, plan->items[st], worker, g);
+      const double t1 = thread_ms();
+      ms[int(plan->phase[st])] += t1 - t;  // begin_build counts towards the first stage
+      t = t1;
+    }
+    if (Status st = w->end_build(g); !st.ok()) {
+      std::fprintf(stderr, "%s\n", st.message().c_str());
+      return 1;
+    }
+    build.push_back(thread_ms() - t_begin);
+    for (int p = 0; p < 4; ++p) phase[p].push_back(ms[p]);
+    sprites += double(g.sprites.size());
+  }
+  std::printf("build %.4f tiling %.4f smoothing %.4f normals %.4f spray %.4f sprites %.0f\n",
+              median(build), median(phase[0]), median(phase[1]), median(phase[2]), median(phase[3]),
+              sprites / std::max(1, frames));
+  return 0;
+}
