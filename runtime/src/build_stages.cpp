@@ -235,19 +235,30 @@ void WaveInstance::Impl::stage_tiling(uint32_t begin, uint32_t end, BuildWorker:
 
 // Spray is replayed from each line's history (spray.hpp), so it does not matter which lines
 // were built before, how often, or on how many threads. One pass simulates each built line
-// into its own slot of the scratch (max_sprites / lines built each), the plan places the
-// lines back to back, and the emit stage copies them there.
+// that emits (SprayBudget: all of them unless max_sprites is tight) into the scratch: line b
+// may keep `slot` sprites, and a range of lines writes its lines back to back from its first
+// line's place (b x slot), so the writes stay together in memory whatever the slot. The plan
+// places the lines back to back within max_sprites, and the emit stage copies them there.
 void WaveInstance::Impl::stage_spray_update(uint32_t begin, uint32_t end) {
   const uint64_t tick = sampler.tick();
-  const uint32_t slot = sprite_slot();
-  for (uint32_t b = begin; b < end; ++b)
-    sprite_count[b] = spray.emit_line(sampler, built[b], tick, line_z(b), scale,
-                                      sprite_scratch.data() + size_t(b) * slot, slot);
+  const SprayBudget budget =
+      SprayBudget::of(sprite_scratch.empty() ? 0 : settings.spray.max_sprites, built_count);
+  const float across = float(1 / budget.share);  // lines each emitting line stands for
+  size_t at = size_t(begin) * budget.slot;
+  for (uint32_t b = begin; b < end; ++b) {
+    sprite_from[b] = uint32_t(at);
+    sprite_count[b] = 0;
+    if (!budget.emits(built[b])) continue;
+    sprite_count[b] = spray.emit_line(sampler, built[b], tick, line_z(b), scale, across,
+                                      sprite_scratch.data() + at, budget.slot);
+    at += sprite_count[b];
+  }
 }
 
 void WaveInstance::Impl::stage_spray_plan(FrameGeometry& out) {
   uint32_t total = 0;
   for (uint32_t b = 0; b < built_count; ++b) {
+    sprite_count[b] = std::min(sprite_count[b], settings.spray.max_sprites - total);
     sprite_base[b] = total;
     total += sprite_count[b];
   }
@@ -256,9 +267,8 @@ void WaveInstance::Impl::stage_spray_plan(FrameGeometry& out) {
 }
 
 void WaveInstance::Impl::stage_spray_emit(uint32_t begin, uint32_t end, FrameGeometry& out) {
-  const uint32_t slot = sprite_slot();
   for (uint32_t b = begin; b < end; ++b)
-    std::copy_n(sprite_scratch.data() + size_t(b) * slot, sprite_count[b],
+    std::copy_n(sprite_scratch.data() + sprite_from[b], sprite_count[b],
                 out.sprites.data() + sprite_base[b]);
 }
 

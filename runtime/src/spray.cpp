@@ -193,14 +193,27 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Ass
   }
 }
 
+SprayBudget SprayBudget::of(uint32_t max_sprites, uint32_t lines_built) {
+  if (lines_built == 0) return {1, 0};
+  if (max_sprites / lines_built >= kSpraySlot) return {1, max_sprites / lines_built};
+  return {double(max_sprites) / (double(lines_built) * kSpraySlot), kSpraySlot};
+}
+
+bool SprayBudget::emits(uint32_t line) const {
+  if (share >= 1) return true;
+  const double u = double(line) * 0.6180339887498949;  // golden ratio: evenly spread for any share
+  return u - std::floor(u) < share;
+}
+
 template <class Visit>
 void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uint64_t tick,
-                                  Visit&& visit) const {
+                                  float across, Visit&& visit) const {
   if (!settings_.enabled || tick == 0 || sources_.empty()) return;
   const SpraySettings& st = settings_;
   const float threshold = thresholds_[line];
   const uint32_t F = sampler.settings().frames;
   const double asset_per_tick = placement_.tick_seconds / placement_.time_scale;
+  const float spacing = placement_.line_spacing * across;
   const uint64_t start = tick > history_ticks_ ? tick - history_ticks_ : 0;
   LineSampler::Cursor cur = sampler.cursor(line, start);
   // A line that passes no stored frame with sources in the window shows nothing: known from its
@@ -246,14 +259,14 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
           Sprite sp;
           sp.x = src.x + st.spread * (at.a - 0.5f) + vx * fl.reach;
           sp.y = y;
-          // The line stands for the crest over one spacing: start anywhere across it.
-          sp.dz = placement_.line_spacing * (at.c - 0.5f) + vz * fl.reach;
+          // The line stands for the crest over its spacing: start anywhere across it.
+          sp.dz = spacing * (at.c - 0.5f) + vz * fl.reach;
           sp.vx = vx * fl.decay;
           sp.vy = vy * fl.decay - fl.vy_drop;
           sp.vz = vz * fl.decay;
           sp.size = 0.5f + life.b;                                   // 0.5 .. 1.5 x size
           sp.alpha = (0.5f + 0.5f * life.c) * (1 - age / lifespan);  // fades as it dies
-          visit(sp);
+          if (!visit(sp)) return;
         }
       }
     }
@@ -262,20 +275,25 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
 
 uint32_t SpraySystem::count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const {
   uint32_t n = 0;
-  for_each_sprite(sampler, line, tick, [&n](const Sprite&) { ++n; });
+  for_each_sprite(sampler, line, tick, 1.0f, [&n](const Sprite&) {
+    ++n;
+    return true;
+  });
   return n;
 }
 
 uint32_t SpraySystem::emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z,
-                                float scale, SpraySprite* out, uint32_t capacity) const {
+                                float scale, float across, SpraySprite* out,
+                                uint32_t capacity) const {
   const float size = settings_.size * scale;
   const float vscale = float(scale / placement_.time_scale);  // Froude: v x sqrt(lambda)
   const auto& c = settings_.spray_colour;
   uint32_t n = 0;
-  for_each_sprite(sampler, line, tick, [&](const Sprite& s) {
-    if (n == capacity) return;
+  if (capacity == 0) return 0;
+  for_each_sprite(sampler, line, tick, across, [&](const Sprite& s) {
     out[n++] = {s.x * scale, s.y * scale,    z + s.dz * scale, size * s.size, c[0],         c[1],
                 c[2],        c[3] * s.alpha, s.vx * vscale,    s.vy * vscale, s.vz * vscale};
+    return n < capacity;
   });
   return n;
 }

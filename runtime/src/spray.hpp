@@ -47,6 +47,20 @@ constexpr uint32_t kMaxBirthFramesPerTick = 8;
 // The longest lifespan [s] asset time: the history a build walks is bounded by it.
 constexpr float kMaxSprayLifespan = 10.0f;
 
+// The spray budget of a build (SpraySettings::max_sprites): with room for kSpraySlot sprites
+// on every built line, each line keeps up to max_sprites / lines built. Below that only a
+// share of the lines emit, spread evenly along the crest whatever the view (line k emits when
+// frac(k x golden ratio) < share), each with kSpraySlot sprites and throwing over 1 / share
+// line spacings; lines that do not emit cost nothing, so the cost follows the cap. The build
+// then keeps at most max_sprites in all (the last lines lose the excess).
+constexpr uint32_t kSpraySlot = 8;
+struct SprayBudget {
+  double share = 1;   // of the lines that emit
+  uint32_t slot = 0;  // sprites each emitting line may keep
+  static SprayBudget of(uint32_t max_sprites, uint32_t lines_built);
+  bool emits(uint32_t line) const;
+};
+
 class SpraySystem {
  public:
   // A thrown-spray source in one stored frame that is born there on the lines whose threshold
@@ -78,18 +92,20 @@ class SpraySystem {
   // Ticks of history a build looks back: the longest flight of any source's sprites (at most
   // the longest lifespan).
   uint32_t history_ticks() const { return history_ticks_; }
-  // The sprites line k shows at `tick` (what emit_line writes).
+  // The sprites line k shows at `tick` (what emit_line writes without a capacity).
   uint32_t count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const;
-  // Writes line k's sprites at `tick` (at most `capacity`; returns how many), world units:
-  // lengths x scale, z from the line's place `z`.
+  // Writes line k's sprites at `tick`, oldest birth first, world units: lengths x scale, z from
+  // the line's place `z`, starting anywhere over `across` line spacings. Stops at `capacity`
+  // (the walk too, so a small capacity costs little); returns how many it wrote.
   uint32_t emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z, float scale,
-                     SpraySprite* out, uint32_t capacity) const;
+                     float across, SpraySprite* out, uint32_t capacity) const;
   const SpraySettings& settings() const { return settings_; }
 
  private:
-  // Calls visit(sprite state) for every live sprite of line k at `tick`, in a fixed order.
+  // Calls visit(sprite state) for every live sprite of line k at `tick`, in a fixed order, until
+  // visit returns false.
   template <class Visit>
-  void for_each_sprite(const LineSampler& sampler, uint32_t line, uint64_t tick,
+  void for_each_sprite(const LineSampler& sampler, uint32_t line, uint64_t tick, float across,
                        Visit&& visit) const;
 
   // Sources in the stored frames after `from` up to `to` (forward, round the loop; none when

@@ -225,7 +225,11 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     for (uint32_t i = 0; i < m.buffer_vertices; ++i) m.identity[i] = i;
     m.sprite_count.resize(n);
     m.sprite_base.resize(n);
-    m.sprite_scratch.resize(settings.spray.enabled ? settings.spray.max_sprites : 0);
+    m.sprite_from.resize(n);
+    m.sprite_scratch.resize(
+        settings.spray.enabled
+            ? std::max<size_t>(settings.spray.max_sprites, size_t(settings.lines) * kSpraySlot)
+            : 0);
     m.serial.impl_->reserve(m.buffer_vertices);
     m.init_placement();
     m.init_queries();

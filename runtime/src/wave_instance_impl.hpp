@@ -125,11 +125,10 @@ struct WaveInstance::Impl {
   // strip's, or `identity`), nullptr where b has no built neighbour on that side.
   std::vector<uint32_t> prev_of, next_of;
   std::vector<const uint32_t*> prev_link, next_link;
-  std::vector<uint32_t> sprite_count, sprite_base;
-  std::vector<SpraySprite> sprite_scratch;  // max_sprites: each built line's slot of it
-  uint32_t sprite_slot() const {
-    return built_count ? uint32_t(sprite_scratch.size() / built_count) : 0;
-  }
+  // Each built line's sprites: how many, where in the output, where in the scratch (which
+  // holds max(max_sprites, lines x kSpraySlot): every built line's SprayBudget slot).
+  std::vector<uint32_t> sprite_count, sprite_base, sprite_from;
+  std::vector<SpraySprite> sprite_scratch;
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
   // Where the stages write vertices and indices: `out`'s vectors, or build_into's spans (then
   // `out` is span_sprites, which only collects the sprites).

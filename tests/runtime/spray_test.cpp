@@ -62,7 +62,7 @@ Rig make_rig(const Asset& asset, const SpraySettings& s, uint32_t lines = 16) {
 
 std::vector<SpraySprite> sprites(const Rig& r, uint32_t line, uint64_t tick) {
   std::vector<SpraySprite> out(r.spray.count_line(r.sampler, line, tick));
-  r.spray.emit_line(r.sampler, line, tick, 0.0f, 1.0f, out.data(), uint32_t(out.size()));
+  r.spray.emit_line(r.sampler, line, tick, 0.0f, 1.0f, 1.0f, out.data(), uint32_t(out.size()));
   return out;
 }
 
@@ -245,6 +245,120 @@ TEST(Spray, TheBeltMeasureSeesCopiedLines) {
   std::printf("belt measures with copied lines: slab correlation %.3f, z coherence %.3f\n",
               m.slab_correlation, m.z_coherence);
   EXPECT_GT(m.slab_correlation, 0.6);
+}
+
+// SpraySettings::max_sprites: a budget that holds, still shows spray when it is smaller than
+// the line count, costs what it shows, and stays a function of (asset, settings, time).
+WaveSettings capped(uint32_t max_sprites) {
+  WaveSettings s = default_wave_settings();
+  s.lines = 64;
+  s.spray.max_sprites = max_sprites;
+  return s;
+}
+
+// Sprites of frames 1 .. frames (every 10th built) and the distinct lines they came from (by
+// their start z, within half a line spacing of the line's z for an uncapped build).
+struct CapRun {
+  size_t most = 0, frames_with_spray = 0;
+  std::vector<std::vector<SpraySprite>> sprites;
+};
+CapRun run_capped(uint32_t max_sprites, int frames = 300) {
+  auto w = testing::make_instance(testing::make_synthetic_asset(), capped(max_sprites));
+  CapRun r;
+  FrameGeometry g;
+  for (int f = 1; f <= frames; ++f) {
+    EXPECT_TRUE(w->advance(kTick).ok());
+    if (f % 10) continue;
+    EXPECT_TRUE(w->build(View{}, g).ok());
+    r.most = std::max(r.most, g.sprites.size());
+    r.frames_with_spray += !g.sprites.empty();
+    r.sprites.push_back(g.sprites);
+  }
+  return r;
+}
+
+TEST(SprayCap, TheCapHoldsAndASmallCapStillShowsSpray) {
+  const CapRun full = run_capped(1u << 20);
+  ASSERT_GT(full.most, 500u) << "the synthetic asset must throw more than the caps below";
+  for (const uint32_t cap : {0u, 10u, 40u, 63u, 200u, 511u, 1000u}) {
+    const CapRun r = run_capped(cap);
+    EXPECT_LE(r.most, cap) << "cap " << cap;
+    if (cap == 0) {
+      EXPECT_EQ(r.frames_with_spray, 0u);
+      continue;
+    }
+    // Below 8 sprites a line, a share of the 64 lines still throws: spray in most frames that
+    // have it uncapped, and from lines spread along the crest, not only the first ones.
+    EXPECT_GE(r.frames_with_spray, full.frames_with_spray * 3 / 4) << "cap " << cap;
+    float z_min = INFINITY, z_max = -INFINITY;
+    for (const auto& frame : r.sprites)
+      for (const SpraySprite& sp : frame)
+        z_min = std::min(z_min, sp.z), z_max = std::max(z_max, sp.z);
+    EXPECT_GT(z_max - z_min, 0.5f * 63 * 0.02f) << "cap " << cap;
+    if (cap >= 200) {
+      EXPECT_GT(r.most, cap / 2) << "a cap above a few lines' worth is used";
+    }
+  }
+}
+
+TEST(SprayCap, OnlyTheLinesThatEmitCostAndTheyAreSpreadEvenly) {
+  for (const uint32_t lines : {64u, 256u, 4096u}) {
+    for (const uint32_t cap : {0u, 1u, 50u, 300u, 2000u}) {
+      const SprayBudget b = SprayBudget::of(cap, lines);
+      uint32_t emitting = 0, longest_gap = 0, gap = 0;
+      for (uint32_t k = 0; k < lines; ++k) {
+        if (b.emits(k)) {
+          ++emitting, gap = 0;
+        } else {
+          longest_gap = std::max(longest_gap, ++gap);
+        }
+      }
+      if (cap / lines >= kSpraySlot) {
+        EXPECT_EQ(emitting, lines);
+        EXPECT_EQ(b.slot, cap / lines);
+        continue;
+      }
+      // The work: about cap / kSpraySlot walks, each stopped at its slot.
+      const double expected = double(cap) / kSpraySlot;
+      EXPECT_NEAR(double(emitting), expected, 3 + 0.05 * expected) << lines << " " << cap;
+      EXPECT_EQ(b.slot, kSpraySlot);
+      if (emitting > 4) {
+        EXPECT_LT(longest_gap, 3 * lines / emitting) << lines << " " << cap;
+      }
+    }
+  }
+  // A walk stops at its capacity.
+  SpraySettings s;
+  s.max_sprites_per_particle = 8;
+  s.sprites_per_speed = 10;
+  auto a = one_droplet(0.1f, 3.0f, 1.0f);
+  const Rig r = make_rig(*a, s, 1);
+  ASSERT_GE(r.spray.count_line(r.sampler, 0, 12), 8u);
+  std::vector<SpraySprite> out(8);
+  EXPECT_EQ(r.spray.emit_line(r.sampler, 0, 12, 0, 1, 1, out.data(), 3), 3u);
+}
+
+TEST(SprayCap, ACappedBuildIsTheSameWhateverTheCadenceAndThreads) {
+  const auto hashes = [](int cadence, int how) {
+    auto w = testing::make_instance(testing::make_synthetic_asset(), capped(40));
+    std::vector<uint64_t> out;
+    FrameGeometry g;
+    for (int f = 1; f <= 240; ++f) {
+      EXPECT_TRUE(w->advance(kTick).ok());
+      if (f % cadence) continue;
+      if (how == 2) {
+        testing::build_with_jobs(*w, View{}, g);
+      } else {
+        EXPECT_TRUE((how == 0 ? w->build(View{}, g) : w->build_parallel(View{}, g, 3)).ok());
+      }
+      if (f % 12 == 0) out.push_back(testing::geometry_hash(g));
+    }
+    return out;
+  };
+  const std::vector<uint64_t> serial = hashes(1, 0);
+  EXPECT_EQ(serial, hashes(4, 0)) << "cadence 4";
+  EXPECT_EQ(serial, hashes(3, 1)) << "cadence 3, three threads";
+  EXPECT_EQ(serial, hashes(2, 2)) << "cadence 2, the job interface";
 }
 
 }  // namespace
