@@ -224,15 +224,8 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
         tick == sampler.tick() ? sampler.frame(line) : sampler.frame_at(line, tick);
     if (sources_after(cur.frame(), last) == 0) return;
   }
-  while (cur.tick() < tick) {
-    const uint32_t from = cur.frame();
-    cur.next();
-    const uint32_t to = cur.frame();
-    if (to == from) continue;
-    // Births in each stored frame passed on the way (the last few when a line races).
-    const uint32_t passed = std::min(to > from ? to - from : to + F - from, kMaxBirthFramesPerTick);
-    if (passed <= empty_run_[to]) continue;  // no sources in any of them
-    const uint64_t born = cur.tick();
+  // The births of one tick: sources in the `passed` stored frames up to `to`.
+  const auto births = [&](uint64_t born, uint32_t to, uint32_t passed) {
     const float age = float(double(tick - born) * asset_per_tick);  // [s] asset time
     bool flying = false;
     Flight fl{};  // the same flight for every sprite born now, computed once it is needed
@@ -266,11 +259,37 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
           sp.vz = vz * fl.decay;
           sp.size = 0.5f + life.b;                                   // 0.5 .. 1.5 x size
           sp.alpha = (0.5f + 0.5f * life.c) * (1 - age / lifespan);  // fades as it dies
-          if (!visit(sp)) return;
+          if (!visit(sp)) return false;
         }
       }
     }
+    return true;
+  };
+  // The walk notes the ticks that pass stored frames with sources without a branch on it (which
+  // ticks do is as good as random), then replays their births in order: each tick's births
+  // come from the stored frames it passed (the last few when a line races).
+  struct Passing {
+    uint64_t born;
+    uint32_t to, passed;
+  };
+  constexpr uint32_t kBatch = 32;
+  Passing found[kBatch];
+  uint32_t n = 0;
+  while (cur.tick() < tick) {
+    const uint32_t from = cur.frame();
+    cur.next();
+    const uint32_t to = cur.frame();
+    const uint32_t gap = to >= from ? to - from : to + F - from;  // 0: no frame passed
+    found[n] = {cur.tick(), to, std::min(gap, kMaxBirthFramesPerTick)};
+    n += found[n].passed > empty_run_[to];  // not only frames without sources
+    if (n == kBatch) {
+      for (uint32_t i = 0; i < n; ++i)
+        if (!births(found[i].born, found[i].to, found[i].passed)) return;
+      n = 0;
+    }
   }
+  for (uint32_t i = 0; i < n; ++i)
+    if (!births(found[i].born, found[i].to, found[i].passed)) return;
 }
 
 uint32_t SpraySystem::count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const {
