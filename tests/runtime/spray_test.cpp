@@ -62,14 +62,14 @@ Rig make_rig(const Asset& asset, const SpraySettings& s, uint32_t lines = 16) {
 
 std::vector<SpraySprite> sprites(const Rig& r, uint32_t line, uint64_t tick) {
   std::vector<SpraySprite> out(r.spray.count_line(r.sampler, line, tick));
-  r.spray.emit_line(r.sampler, line, tick, 0.0f, 1.0f, out.data(), uint32_t(out.size()));
+  r.spray.emit_line(r.sampler, line, tick, 0.0f, 1.0f, 1.0f, out.data(), uint32_t(out.size()));
   return out;
 }
 
 // A droplet that appears in frame 10 (absent before): born on the line that reaches frame 10.
-std::shared_ptr<const Asset> one_droplet(float density, float vx, float vy) {
-  AssetData d = flume({}, 40)->data();
-  for (uint32_t f = 10; f < 40; ++f)
+std::shared_ptr<const Asset> one_droplet(float density, float vx, float vy, uint32_t frames = 40) {
+  AssetData d = flume({}, frames)->data();
+  for (uint32_t f = 10; f < frames; ++f)
     d.frames[f].splash = {{7, 1.0f + 0.01f * float(f - 10), 0.5f, density, vx, vy}};
   return Asset::from_data(std::move(d)).value();
 }
@@ -166,6 +166,44 @@ TEST(Spray, SpritesFlyBallisticallyWithDragAndDieByLifespan) {
   EXPECT_GT(amax, amin * 1.05f);
 }
 
+// The walk skips births whose sprites are all back in the water (Source::max_age): a sprite
+// must still show on every tick it is in the air, and the bound must be close to the flight.
+TEST(Spray, SpritesShowUntilTheyFallBackIntoTheWater) {
+  for (const float drag : {0.0f, 1.0f}) {
+    for (const float vy : {-1.0f, 0.0f, 1.0f, 3.0f}) {
+      SpraySettings s;
+      s.spread_speed = 0;  // every sprite of the droplet flies the same flight
+      s.spread = 0;
+      s.drag = drag;
+      s.lifespan_min = s.lifespan_max = 1.5f;
+      // Born at frame 10 at y = 0.5 (still water 0.3), and again one loop (120 ticks) later.
+      auto a = one_droplet(0.1f, 1.0f, vy, 120);
+      const Rig r = make_rig(*a, s, 1);
+      const auto height = [&](double t) {  // v' = -g - c v from (0.5, vy), in double
+        if (drag == 0) return 0.5 + vy * t - 0.5 * 9.81 * t * t;
+        const double reach = (1 - std::exp(-drag * t)) / drag;
+        return 0.5 + vy * reach - 9.81 * (t - reach) / drag;
+      };
+      double last_airborne = 0;
+      for (uint32_t age = 0; age < 90; ++age) {
+        const double t = age * kTick, h = height(t);
+        const size_t n = sprites(r, 0, 10 + age).size();
+        if (std::fabs(h - 0.3) < 1e-4) continue;  // float and double may disagree here
+        EXPECT_EQ(n > 0, h > 0.3) << "drag " << drag << " vy " << vy << " age " << t;
+        if (h > 0.3) last_airborne = t;
+      }
+      const float bound = sprite_max_age(s, 0.5f, vy, 0.3f);
+      EXPECT_GE(bound, last_airborne) << "drag " << drag << " vy " << vy;
+      EXPECT_LE(bound, last_airborne * 1.01 + kTick + 3e-3) << "drag " << drag << " vy " << vy;
+    }
+  }
+  // A kick can only lengthen the flight bound; lifespans cap it.
+  SpraySettings s;
+  EXPECT_GE(sprite_max_age(s, 0.5f, 1.0f, 0.3f),
+            sprite_max_age(SpraySettings{.spread_speed = 0}, 0.5f, 1.0f, 0.3f));
+  EXPECT_EQ(sprite_max_age(s, 5.0f, 10.0f, 0.3f), s.lifespan_max);
+}
+
 TEST(Spray, BadSettingsAreRefused) {
   auto a = flume({});
   SpraySystem::Placement p;
@@ -207,6 +245,120 @@ TEST(Spray, TheBeltMeasureSeesCopiedLines) {
   std::printf("belt measures with copied lines: slab correlation %.3f, z coherence %.3f\n",
               m.slab_correlation, m.z_coherence);
   EXPECT_GT(m.slab_correlation, 0.6);
+}
+
+// SpraySettings::max_sprites: a budget that holds, still shows spray when it is smaller than
+// the line count, costs what it shows, and stays a function of (asset, settings, time).
+WaveSettings capped(uint32_t max_sprites) {
+  WaveSettings s = default_wave_settings();
+  s.lines = 64;
+  s.spray.max_sprites = max_sprites;
+  return s;
+}
+
+// Sprites of frames 1 .. frames (every 10th built) and the distinct lines they came from (by
+// their start z, within half a line spacing of the line's z for an uncapped build).
+struct CapRun {
+  size_t most = 0, frames_with_spray = 0;
+  std::vector<std::vector<SpraySprite>> sprites;
+};
+CapRun run_capped(uint32_t max_sprites, int frames = 300) {
+  auto w = testing::make_instance(testing::make_synthetic_asset(), capped(max_sprites));
+  CapRun r;
+  FrameGeometry g;
+  for (int f = 1; f <= frames; ++f) {
+    EXPECT_TRUE(w->advance(kTick).ok());
+    if (f % 10) continue;
+    EXPECT_TRUE(w->build(View{}, g).ok());
+    r.most = std::max(r.most, g.sprites.size());
+    r.frames_with_spray += !g.sprites.empty();
+    r.sprites.push_back(g.sprites);
+  }
+  return r;
+}
+
+TEST(SprayCap, TheCapHoldsAndASmallCapStillShowsSpray) {
+  const CapRun full = run_capped(1u << 20);
+  ASSERT_GT(full.most, 500u) << "the synthetic asset must throw more than the caps below";
+  for (const uint32_t cap : {0u, 10u, 40u, 63u, 200u, 511u, 1000u}) {
+    const CapRun r = run_capped(cap);
+    EXPECT_LE(r.most, cap) << "cap " << cap;
+    if (cap == 0) {
+      EXPECT_EQ(r.frames_with_spray, 0u);
+      continue;
+    }
+    // Below 8 sprites a line, a share of the 64 lines still throws: spray in most frames that
+    // have it uncapped, and from lines spread along the crest, not only the first ones.
+    EXPECT_GE(r.frames_with_spray, full.frames_with_spray * 3 / 4) << "cap " << cap;
+    float z_min = INFINITY, z_max = -INFINITY;
+    for (const auto& frame : r.sprites)
+      for (const SpraySprite& sp : frame)
+        z_min = std::min(z_min, sp.z), z_max = std::max(z_max, sp.z);
+    EXPECT_GT(z_max - z_min, 0.5f * 63 * 0.02f) << "cap " << cap;
+    if (cap >= 200) {
+      EXPECT_GT(r.most, cap / 2) << "a cap above a few lines' worth is used";
+    }
+  }
+}
+
+TEST(SprayCap, OnlyTheLinesThatEmitCostAndTheyAreSpreadEvenly) {
+  for (const uint32_t lines : {64u, 256u, 4096u}) {
+    for (const uint32_t cap : {0u, 1u, 50u, 300u, 2000u}) {
+      const SprayBudget b = SprayBudget::of(cap, lines);
+      uint32_t emitting = 0, longest_gap = 0, gap = 0;
+      for (uint32_t k = 0; k < lines; ++k) {
+        if (b.emits(k)) {
+          ++emitting, gap = 0;
+        } else {
+          longest_gap = std::max(longest_gap, ++gap);
+        }
+      }
+      if (cap / lines >= kSpraySlot) {
+        EXPECT_EQ(emitting, lines);
+        EXPECT_EQ(b.slot, cap / lines);
+        continue;
+      }
+      // The work: about cap / kSpraySlot walks, each stopped at its slot.
+      const double expected = double(cap) / kSpraySlot;
+      EXPECT_NEAR(double(emitting), expected, 3 + 0.05 * expected) << lines << " " << cap;
+      EXPECT_EQ(b.slot, kSpraySlot);
+      if (emitting > 4) {
+        EXPECT_LT(longest_gap, 3 * lines / emitting) << lines << " " << cap;
+      }
+    }
+  }
+  // A walk stops at its capacity.
+  SpraySettings s;
+  s.max_sprites_per_particle = 8;
+  s.sprites_per_speed = 10;
+  auto a = one_droplet(0.1f, 3.0f, 1.0f);
+  const Rig r = make_rig(*a, s, 1);
+  ASSERT_GE(r.spray.count_line(r.sampler, 0, 12), 8u);
+  std::vector<SpraySprite> out(8);
+  EXPECT_EQ(r.spray.emit_line(r.sampler, 0, 12, 0, 1, 1, out.data(), 3), 3u);
+}
+
+TEST(SprayCap, ACappedBuildIsTheSameWhateverTheCadenceAndThreads) {
+  const auto hashes = [](int cadence, int how) {
+    auto w = testing::make_instance(testing::make_synthetic_asset(), capped(40));
+    std::vector<uint64_t> out;
+    FrameGeometry g;
+    for (int f = 1; f <= 240; ++f) {
+      EXPECT_TRUE(w->advance(kTick).ok());
+      if (f % cadence) continue;
+      if (how == 2) {
+        testing::build_with_jobs(*w, View{}, g);
+      } else {
+        EXPECT_TRUE((how == 0 ? w->build(View{}, g) : w->build_parallel(View{}, g, 3)).ok());
+      }
+      if (f % 12 == 0) out.push_back(testing::geometry_hash(g));
+    }
+    return out;
+  };
+  const std::vector<uint64_t> serial = hashes(1, 0);
+  EXPECT_EQ(serial, hashes(4, 0)) << "cadence 4";
+  EXPECT_EQ(serial, hashes(3, 1)) << "cadence 3, three threads";
+  EXPECT_EQ(serial, hashes(2, 2)) << "cadence 2, the job interface";
 }
 
 }  // namespace
