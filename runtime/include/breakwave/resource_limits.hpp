@@ -24,11 +24,14 @@ struct ResourceLimits {
 // What create and the first build would allocate for `asset` under `settings`, from counts
 // alone, in bytes: an upper bound on all they ask for (allocation_test checks it):
 //   outlines  80 T + 32 F                T outline vertices in all F frames (x, y, foam; growth)
-//   scratch   (32 + 24 n + 52 n + 160) V + 48 M   per-build buffers, output mesh, worker scratch
-//   spray     2 n M sizeof(Emitter) + 9 n         the spray system's emitter state
-//   noise     12 K L + 272 L + 20 n               the line sampler's table (K rows, length L)
-//   sprites   32 max_sprites                      the output's sprite buffer
-// with n lines, V the largest outline of a frame and M the largest splash count of a frame.
+//   scratch   (192 + 24 n + 52 n) V + 48 M + 64 n  per-build buffers, output mesh, worker scratch
+//   spray     4 S sizeof(Source) + 4 n + 4 (F + 1)  the spray's sources (stateless: no per-line
+//                                                  emitter state), thresholds, frame index
+//   noise     12 K (L + 1) + 272 L + 36 n          the line sampler's table (K rows, length L)
+//   queries   4 min(4 V F, 2^24) + 40 n            the water queries' height grids
+//   sprites   44 (max_sprites + max(max_sprites, 8 n))   the build's sprite scratch and output
+// with n lines, V the largest outline of a frame, M the largest splash count of a frame and S
+// the splash particles of all frames (create_budget.cpp has each term's reason).
 struct CreateCost {
   uint64_t line_vertices = 0;  // n V
   uint64_t outline_bytes = 0, build_bytes = 0, spray_bytes = 0, noise_bytes = 0, sprite_bytes = 0,
