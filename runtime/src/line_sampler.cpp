@@ -179,8 +179,11 @@ void LineSampler::Cursor::next() {
   if (++index_ == s_->cycle_) index_ = 0;
   ++tick_;
   if (units_ >= kUnitsPerFrame) {
-    const uint64_t F = s_->settings_.frames;
-    frame_ = uint32_t((frame_ + (units_ >> kPositionBits) % F) % F);
+    // A tick passes a frame or a few: a compare instead of two 64-bit divisions (the spray
+    // walk steps every line's cursor through its history, so this is the walk's hot path).
+    const uint64_t F = s_->settings_.frames, whole = units_ >> kPositionBits;
+    const uint64_t frame = whole < F ? frame_ + whole : frame_ + whole % F;
+    frame_ = uint32_t(frame >= F ? frame - F : frame);
     units_ &= kUnitMask;
   }
 }
