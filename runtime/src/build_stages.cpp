@@ -26,7 +26,8 @@ BuildWorker& BuildWorker::operator=(BuildWorker&&) noexcept = default;
 // that emits (SprayBudget: all of them unless max_sprites is tight) into the scratch: line b
 // may keep `slot` sprites, and a range of lines writes its lines back to back from its first
 // line's place (b x slot), so the writes stay together in memory whatever the slot. The plan
-// places the lines back to back within max_sprites, and the emit stage copies them there.
+// places the lines back to back, each keeping its spray_keep share when they threw more than
+// max_sprites, and the emit stage copies them there.
 void WaveInstance::Impl::stage_spray_update(uint32_t begin, uint32_t end) {
   const uint64_t tick = sampler.tick();
   const SprayBudget budget =
@@ -44,9 +45,15 @@ void WaveInstance::Impl::stage_spray_update(uint32_t begin, uint32_t end) {
 }
 
 void WaveInstance::Impl::stage_spray_plan(FrameGeometry& out) {
+  uint64_t thrown = 0;
+  for (uint32_t b = 0; b < built_count; ++b) thrown += sprite_count[b];
   uint32_t total = 0;
+  uint64_t before = 0;
   for (uint32_t b = 0; b < built_count; ++b) {
-    sprite_count[b] = std::min(sprite_count[b], settings.spray.max_sprites - total);
+    const uint32_t count = sprite_count[b];
+    sprite_count[b] = spray_keep(before, count, thrown, settings.spray.max_sprites);
+    sprite_thrown[b] = count;
+    before += count;
     sprite_base[b] = total;
     total += sprite_count[b];
   }
@@ -55,9 +62,17 @@ void WaveInstance::Impl::stage_spray_plan(FrameGeometry& out) {
 }
 
 void WaveInstance::Impl::stage_spray_emit(uint32_t begin, uint32_t end, FrameGeometry& out) {
-  for (uint32_t b = begin; b < end; ++b)
-    std::copy_n(sprite_scratch.data() + sprite_from[b], sprite_count[b],
-                out.sprites.data() + sprite_base[b]);
+  for (uint32_t b = begin; b < end; ++b) {
+    const SpraySprite* from = sprite_scratch.data() + sprite_from[b];
+    SpraySprite* to = out.sprites.data() + sprite_base[b];
+    const uint32_t keep = sprite_count[b], thrown = sprite_thrown[b];
+    if (keep == thrown) {
+      std::copy_n(from, keep, to);
+      continue;
+    }
+    // Over the cap: an evenly spaced share of the line's sprites (all ages, all sources).
+    for (uint32_t j = 0; j < keep; ++j) to[j] = from[(uint64_t(2 * j + 1) * thrown) / (2 * keep)];
+  }
 }
 
 void WaveInstance::run_stage(uint32_t stage, uint32_t begin, uint32_t end, BuildWorker& worker,

@@ -56,13 +56,13 @@ CreateCost estimate_create_cost(const Asset& asset, const WaveSettings& s) {
   c.query_bytes =
       add(mul(4, std::min<uint64_t>(mul(mul(4, std::max<uint64_t>(V, 1)), F), 16u << 20)),
           mul(2 * 20, n));
-  // The build's sprite scratch (each built line's slot: max_sprites, or kSpraySlot a line when
-  // that is more) and the output's sprites.
-  c.sprite_bytes = s.spray.enabled
-                       ? mul(sizeof(SpraySprite),
-                             add(s.spray.max_sprites,
-                                 std::max<uint64_t>(s.spray.max_sprites, mul(kSpraySlot, n))))
-                       : 0;
+  // The build's sprite scratch (spray_scratch_sprites: every built line's slot) and the
+  // output's sprites.
+  c.sprite_bytes =
+      s.spray.enabled
+          ? mul(sizeof(SpraySprite),
+                add(s.spray.max_sprites, spray_scratch_sprites(s.spray.max_sprites, s.lines)))
+          : 0;
   for (uint64_t b : {c.outline_bytes, c.build_bytes, c.spray_bytes, c.noise_bytes, c.sprite_bytes,
                      c.query_bytes})
     c.bytes = add(c.bytes, b);

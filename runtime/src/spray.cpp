@@ -195,8 +195,23 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Ass
 
 SprayBudget SprayBudget::of(uint32_t max_sprites, uint32_t lines_built) {
   if (lines_built == 0) return {1, 0};
-  if (max_sprites / lines_built >= kSpraySlot) return {1, max_sprites / lines_built};
-  return {double(max_sprites) / (double(lines_built) * kSpraySlot), kSpraySlot};
+  const uint64_t fair = max_sprites / lines_built;
+  const uint64_t roomy = uint64_t(kSprayOverbook) * max_sprites / lines_built;
+  if (roomy >= kSpraySlot)
+    return {1, uint32_t(std::max<uint64_t>(fair, std::min<uint64_t>(roomy, kSprayRoomySlot)))};
+  return {double(kSprayOverbook) * max_sprites / (double(lines_built) * kSpraySlot), kSpraySlot};
+}
+
+size_t spray_scratch_sprites(uint32_t max_sprites, uint32_t lines) {
+  const uint64_t roomy =
+      std::min<uint64_t>(uint64_t(kSprayOverbook) * max_sprites, uint64_t(kSprayRoomySlot) * lines);
+  return size_t(std::max({uint64_t(max_sprites), roomy, uint64_t(kSpraySlot) * lines}));
+}
+
+uint32_t spray_keep(uint64_t before, uint32_t count, uint64_t total, uint32_t max_sprites) {
+  if (total <= max_sprites) return count;
+  const auto kept = [&](uint64_t n) { return n * max_sprites / total; };  // n, total < 2^32
+  return uint32_t(kept(before + count) - kept(before));
 }
 
 bool SprayBudget::emits(uint32_t line) const {

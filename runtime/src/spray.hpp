@@ -47,19 +47,29 @@ constexpr uint32_t kMaxBirthFramesPerTick = 8;
 // The longest lifespan [s] asset time: the history a build walks is bounded by it.
 constexpr float kMaxSprayLifespan = 10.0f;
 
-// The spray budget of a build (SpraySettings::max_sprites): with room for kSpraySlot sprites
-// on every built line, each line keeps up to max_sprites / lines built. Below that only a
-// share of the lines emit, spread evenly along the crest whatever the view (line k emits when
-// frac(k x golden ratio) < share), each with kSpraySlot sprites and throwing over 1 / share
-// line spacings; lines that do not emit cost nothing, so the cost follows the cap. The build
-// then keeps at most max_sprites in all (the last lines lose the excess).
+// The spray budget of a build (SpraySettings::max_sprites). The walks may simulate up to
+// kSprayOverbook x max_sprites sprites in all, so a cap the frame does not reach changes
+// nothing while no line throws more than its slot: each built line keeps up to
+// max(max_sprites / lines built, min(kSprayOverbook x max_sprites / lines built,
+// kSprayRoomySlot)). Below kSpraySlot a line only a share of the lines emit, spread evenly
+// along the crest whatever the view (line k emits when frac(k x golden ratio) < share), each
+// with kSpraySlot sprites and throwing over 1 / share line spacings; lines that do not emit
+// cost nothing, so the cost follows the cap. When the lines threw more than max_sprites, the
+// plan keeps an even, dithered share of every line's sprites (spray_keep).
 constexpr uint32_t kSpraySlot = 8;
+constexpr uint32_t kSprayOverbook = 8;
+constexpr uint32_t kSprayRoomySlot = 64;
 struct SprayBudget {
   double share = 1;   // of the lines that emit
   uint32_t slot = 0;  // sprites each emitting line may keep
   static SprayBudget of(uint32_t max_sprites, uint32_t lines_built);
   bool emits(uint32_t line) const;
 };
+// Sprites the build's scratch holds for `lines` lines: every budget's slots.
+size_t spray_scratch_sprites(uint32_t max_sprites, uint32_t lines);
+// Of `total` sprites thrown, lines before this one `before` and this line `count`, how many
+// this line keeps so that the build keeps max_sprites in all, evenly (cumulative rounding).
+uint32_t spray_keep(uint64_t before, uint32_t count, uint64_t total, uint32_t max_sprites);
 
 class SpraySystem {
  public:

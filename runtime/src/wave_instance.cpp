@@ -224,10 +224,10 @@ Result<WaveInstancePtr> WaveInstance::create(std::shared_ptr<const Asset> asset,
     m.sprite_count.resize(n);
     m.sprite_base.resize(n);
     m.sprite_from.resize(n);
-    m.sprite_scratch.resize(
-        settings.spray.enabled
-            ? std::max<size_t>(settings.spray.max_sprites, size_t(settings.lines) * kSpraySlot)
-            : 0);
+    m.sprite_thrown.resize(n);
+    m.sprite_scratch.resize(settings.spray.enabled
+                                ? spray_scratch_sprites(settings.spray.max_sprites, settings.lines)
+                                : 0);
     m.serial.impl_->reserve(m.buffer_vertices);
     m.init_placement();
     m.init_queries();

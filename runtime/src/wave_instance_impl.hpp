@@ -126,8 +126,9 @@ struct WaveInstance::Impl {
   std::vector<uint32_t> prev_of, next_of;
   std::vector<const uint32_t*> prev_link, next_link;
   // Each built line's sprites: how many, where in the output, where in the scratch (which
-  // holds max(max_sprites, lines x kSpraySlot): every built line's SprayBudget slot).
+  // holds spray_scratch_sprites: every built line's SprayBudget slot).
   std::vector<uint32_t> sprite_count, sprite_base, sprite_from;
+  std::vector<uint32_t> sprite_thrown;  // a line's sprites before the cap's share (plan)
   std::vector<SpraySprite> sprite_scratch;
   uint32_t built_count = 0, strip_count = 0, sprite_total = 0;
   // Where the stages write vertices and indices: `out`'s vectors, or build_into's spans (then

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstring>
 #include <numbers>
 #include <vector>
 
@@ -249,9 +250,9 @@ TEST(Spray, TheBeltMeasureSeesCopiedLines) {
 
 // SpraySettings::max_sprites: a budget that holds, still shows spray when it is smaller than
 // the line count, costs what it shows, and stays a function of (asset, settings, time).
-WaveSettings capped(uint32_t max_sprites) {
+WaveSettings capped(uint32_t max_sprites, uint32_t lines = 64) {
   WaveSettings s = default_wave_settings();
-  s.lines = 64;
+  s.lines = lines;
   s.spray.max_sprites = max_sprites;
   return s;
 }
@@ -262,8 +263,8 @@ struct CapRun {
   size_t most = 0, frames_with_spray = 0;
   std::vector<std::vector<SpraySprite>> sprites;
 };
-CapRun run_capped(uint32_t max_sprites, int frames = 300) {
-  auto w = testing::make_instance(testing::make_synthetic_asset(), capped(max_sprites));
+CapRun run_capped(const WaveSettings& settings, int frames = 300) {
+  auto w = testing::make_instance(testing::make_synthetic_asset(), settings);
   CapRun r;
   FrameGeometry g;
   for (int f = 1; f <= frames; ++f) {
@@ -278,10 +279,10 @@ CapRun run_capped(uint32_t max_sprites, int frames = 300) {
 }
 
 TEST(SprayCap, TheCapHoldsAndASmallCapStillShowsSpray) {
-  const CapRun full = run_capped(1u << 20);
+  const CapRun full = run_capped(capped(1u << 20));
   ASSERT_GT(full.most, 500u) << "the synthetic asset must throw more than the caps below";
   for (const uint32_t cap : {0u, 10u, 40u, 63u, 200u, 511u, 1000u}) {
-    const CapRun r = run_capped(cap);
+    const CapRun r = run_capped(capped(cap));
     EXPECT_LE(r.most, cap) << "cap " << cap;
     if (cap == 0) {
       EXPECT_EQ(r.frames_with_spray, 0u);
@@ -301,6 +302,49 @@ TEST(SprayCap, TheCapHoldsAndASmallCapStillShowsSpray) {
   }
 }
 
+TEST(SprayCap, ACapTheFramesDoNotReachChangesNothing) {
+  // 256 lines, one sprite a source: a cap a little over the busiest frame is fewer sprites a
+  // line than a burst throws, but each line has room for 64 (kSprayOverbook), so nothing is cut.
+  const auto settings = [](uint32_t cap) {
+    WaveSettings s = capped(cap, 256);
+    s.spray.max_sprites_per_particle = 1;
+    return s;
+  };
+  const CapRun full = run_capped(settings(1u << 20));
+  // (Keeping only the fair share, cap / 256 = 18 a line, cuts bursts here: that rule fails this
+  // test at frame 26.)
+  const uint32_t cap = uint32_t(full.most * 9 / 8);
+  ASSERT_GT(full.most, 256u);
+  ASSERT_LT(cap / 256, kSprayRoomySlot / 2) << "the cap must be tight per line for this test";
+  const CapRun r = run_capped(settings(cap));
+  ASSERT_EQ(r.sprites.size(), full.sprites.size());
+  for (size_t f = 0; f < full.sprites.size(); ++f) {
+    ASSERT_EQ(r.sprites[f].size(), full.sprites[f].size()) << "frame " << f;
+    for (size_t i = 0; i < full.sprites[f].size(); ++i)
+      ASSERT_EQ(0, std::memcmp(&r.sprites[f][i], &full.sprites[f][i], sizeof(SpraySprite)));
+  }
+}
+
+TEST(SprayCap, OverTheCapEveryLineKeepsAnEvenShare) {
+  // Cumulative rounding: the shares sum to the cap exactly and differ from count x cap / total
+  // by less than one sprite.
+  const std::vector<uint32_t> counts{0, 7, 30, 1, 0, 12, 50, 3};
+  uint64_t total = 0;
+  for (uint32_t c : counts) total += c;
+  for (const uint32_t cap : {0u, 1u, 5u, 40u, 102u, 103u, 500u}) {
+    uint64_t before = 0, kept = 0;
+    for (uint32_t c : counts) {
+      const uint32_t k = spray_keep(before, c, total, cap);
+      EXPECT_LE(k, c);
+      if (cap < total) {
+        EXPECT_NEAR(double(k), double(c) * cap / double(total), 1.0);
+      }
+      before += c, kept += k;
+    }
+    EXPECT_EQ(kept, std::min<uint64_t>(cap, total)) << "cap " << cap;
+  }
+}
+
 TEST(SprayCap, OnlyTheLinesThatEmitCostAndTheyAreSpreadEvenly) {
   for (const uint32_t lines : {64u, 256u, 4096u}) {
     for (const uint32_t cap : {0u, 1u, 50u, 300u, 2000u}) {
@@ -313,13 +357,15 @@ TEST(SprayCap, OnlyTheLinesThatEmitCostAndTheyAreSpreadEvenly) {
           longest_gap = std::max(longest_gap, ++gap);
         }
       }
-      if (cap / lines >= kSpraySlot) {
+      const uint32_t fair = cap / lines, roomy = kSprayOverbook * cap / lines;
+      if (roomy >= kSpraySlot) {
         EXPECT_EQ(emitting, lines);
-        EXPECT_EQ(b.slot, cap / lines);
+        EXPECT_EQ(b.slot, std::max(fair, std::min(roomy, kSprayRoomySlot)));
+        EXPECT_LE(size_t(lines) * b.slot, spray_scratch_sprites(cap, lines));
         continue;
       }
-      // The work: about cap / kSpraySlot walks, each stopped at its slot.
-      const double expected = double(cap) / kSpraySlot;
+      // The work: about kSprayOverbook x cap / kSpraySlot walks, each stopped at its slot.
+      const double expected = double(kSprayOverbook) * cap / kSpraySlot;
       EXPECT_NEAR(double(emitting), expected, 3 + 0.05 * expected) << lines << " " << cap;
       EXPECT_EQ(b.slot, kSpraySlot);
       if (emitting > 4) {

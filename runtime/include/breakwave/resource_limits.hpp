@@ -29,7 +29,7 @@ struct ResourceLimits {
 //                                                  emitter state), thresholds, frame index
 //   noise     12 K (L + 1) + 272 L + 36 n          the line sampler's table (K rows, length L)
 //   queries   4 min(4 V F, 2^24) + 40 n            the water queries' height grids
-//   sprites   44 (max_sprites + max(max_sprites, 8 n))   the build's sprite scratch and output
+//   sprites   44 (max_sprites + max(max_sprites, min(8 max_sprites, 64 n), 8 n))  scratch, output
 // with n lines, V the largest outline of a frame, M the largest splash count of a frame and S
 // the splash particles of all frames (create_budget.cpp has each term's reason).
 struct CreateCost {

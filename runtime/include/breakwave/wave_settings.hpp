@@ -40,10 +40,10 @@ struct SpraySettings {
   float min_clearance = 2.0f;  // [particle spacings] candidates closer to the ground are
                                //   run-up film on the sand, not spray
   std::array<float, 4> spray_colour{1.0f, 1.0f, 1.0f, 0.9f};  // alpha: the most opaque sprite
-  uint32_t max_sprites = 262144;  // cap on sprites per frame (buffer size, 44 bytes each): each
-                                  //   built line keeps at most max_sprites / lines built; below
-                                  //   8 a line, an even share of the lines throws (8 each, over
-                                  //   1 / share line spacings) and only those cost time
+  uint32_t max_sprites = 262144;  // cap on sprites per frame (buffer size, 44 bytes each): a
+                                  //   frame under it is unchanged, one over it keeps an even
+                                  //   share of every line's sprites; the work is bounded by 8 x
+                                  //   the cap (when tight, only an even share of lines throws)
 };
 
 struct SmoothingSettings {
