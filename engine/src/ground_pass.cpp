@@ -1,72 +1,168 @@
 // Pass 1: the ground.
 #include "ground_pass.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <glm/gtc/type_ptr.hpp>
-#include <vector>
+#include <limits>
 
 #include "ground_mesh.hpp"
 #include "shader_program.hpp"
 
 namespace breakwave::engine::detail {
 
+std::vector<Vec2f> world_bed(const GroundDesc& ground) {
+  std::vector<Vec2f> world;
+  for (const Vec2f& p : ground.profile)
+    world.push_back({p.x * ground.world_scale, p.y * ground.world_scale});
+  return continued_profile(world, ground.z_max - ground.z_min, ground.reach);
+}
+
+float sheet_level(const GroundDesc& ground) {
+  return ground.still_water_y - 0.002f * ground.wave_height;
+}
+
+std::vector<Vec2f> split_bed(std::span<const Vec2f> bed, float level, float x) {
+  std::vector<Vec2f> out;
+  for (size_t i = 0; i < bed.size(); ++i) {
+    if (i > 0) {
+      const Vec2f p = bed[i - 1], q = bed[i];
+      std::vector<Vec2f> inside;  // the added points strictly inside the segment, by x
+      if ((p.y - level) * (q.y - level) < 0.0f)
+        inside.push_back({p.x + (q.x - p.x) * (level - p.y) / (q.y - p.y), level});
+      if (p.x < x && x < q.x) inside.push_back({x, p.y + (q.y - p.y) * (x - p.x) / (q.x - p.x)});
+      std::sort(inside.begin(), inside.end(), [](Vec2f a, Vec2f b) { return a.x < b.x; });
+      out.insert(out.end(), inside.begin(), inside.end());
+    }
+    out.push_back(bed[i]);
+  }
+  return out;
+}
+
+float see_through_distance(const glm::vec3& absorption) {
+  const float least = std::min({absorption.x, absorption.y, absorption.z});
+  if (!(least > 0.0f)) return std::numeric_limits<float>::infinity();
+  return 1.25f * std::log(256.0f) / least;
+}
+
 GroundPass::~GroundPass() {
   if (program_) glDeleteProgram(program_);
 }
 
 Status GroundPass::create(const RendererSettings& settings) {
-  Result<GLuint> program = build_program({"ground.vert.glsl"}, {"ground.frag.glsl"});
+  // sky_common.glsl declares the sun; ground_common.glsl shades.
+  Result<GLuint> program = build_program(
+      {"version330.glsl", "sky_common.glsl", "ground_common.glsl", "ground.vert.glsl"},
+      {"version330.glsl", "sky_common.glsl", "ground_common.glsl", "ground.frag.glsl"});
   if (!program) return program.status();
   program_ = program.value();
   view_proj_ = glGetUniformLocation(program_, "u_view_proj");
-  sun_dir_ = glGetUniformLocation(program_, "u_sun_dir");
+  const glm::vec3 sun = glm::normalize(settings.sun_direction);
   glUseProgram(program_);  // fixed at create
+  glUniform3fv(glGetUniformLocation(program_, "u_sun_dir"), 1, glm::value_ptr(sun));
   glUniform3fv(glGetUniformLocation(program_, "u_sun_color"), 1,
                glm::value_ptr(settings.sun_color));
   glUniform3fv(glGetUniformLocation(program_, "u_ground_color"), 1,
                glm::value_ptr(settings.ground_color));
   glUniform1f(glGetUniformLocation(program_, "u_ripple_frequency"), 40.0f);
   glUseProgram(0);
+  see_through_ = see_through_distance(settings.water_absorption);
 
-  mesh_.create();
   constexpr auto kStride = static_cast<GLsizei>(sizeof(GroundVertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(GroundVertex, px)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(GroundVertex, nx)));
+  for (MeshBuffers* mesh : {&shown_, &under_sheet_}) {
+    mesh->create();
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride,
+                          reinterpret_cast<void*>(offsetof(GroundVertex, px)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
+                          reinterpret_cast<void*>(offsetof(GroundVertex, nx)));
+  }
   glBindVertexArray(0);
   return Status::Ok();
 }
 
-void GroundPass::set_ground(const GroundDesc& ground) {
-  std::vector<GroundVertex> vertices;  // once per ground, not per frame
-  std::vector<uint32_t> indices;
-  if (ground.surroundings) {
-    // The profile run on flat offshore and inland, extruded over z bands that widen from
-    // the slab to the horizon (ground_mesh.hpp). (Keeping only the shallows beside the
-    // slab saved a third of this pass but left a visible edge where the deep bed ended.)
-    std::vector<Vec2f> world;
-    for (const Vec2f& p : ground.profile)
-      world.push_back({p.x * ground.world_scale, p.y * ground.world_scale});
-    const float step = ground.z_max - ground.z_min;
-    const std::vector<float> z = widening_breaks(ground.z_min, ground.z_max, step, ground.reach, 1);
-    build_ground_mesh(continued_profile(world, step, ground.reach), 1.0f, z, vertices, indices);
-  } else {
-    build_ground_mesh(ground.profile, ground.world_scale, ground.z_min, ground.z_max, vertices,
-                      indices);
+WorldGround build_world_ground(const GroundDesc& ground, float see_through) {
+  WorldGround w;
+  const float sheet = sheet_level(ground);
+  const float margin = std::min(see_through, ground.reach);
+  const float near_x = ground.ocean_inner_x - margin;
+  const std::vector<Vec2f> bed = split_bed(world_bed(ground), sheet, near_x);
+  // z bands that widen from the slab to the horizon (ground_mesh.hpp), cut where the
+  // near region ends.
+  std::vector<float> z =
+      widening_breaks(ground.z_min, ground.z_max, ground.z_max - ground.z_min, ground.reach, 1);
+  const float near_z0 = ground.z_min - margin, near_z1 = ground.z_max + margin;
+  const float z_lo = z.front(), z_hi = z.back();
+  for (float b : {near_z0, near_z1})
+    if (b > z_lo && b < z_hi) z.push_back(b);
+  std::sort(z.begin(), z.end());
+  z.erase(std::unique(z.begin(), z.end()), z.end());
+  for (size_t k = 1; k < z.size(); ++k) {
+    const bool near_z = z[k] > near_z0 && z[k - 1] < near_z1;
+    for (size_t i = 1; i < bed.size(); ++i) {
+      const bool wet = std::max(bed[i - 1].y, bed[i].y) <= sheet;
+      GroundMesh& mesh = wet && !(near_z && bed[i].x > near_x) ? w.under_sheet : w.shown;
+      build_ground_mesh(std::span(bed).subspan(i - 1, 2), 1.0f, std::span(z).subspan(k - 1, 2),
+                        mesh.vertices, mesh.indices);
+    }
   }
-  mesh_.upload(vertices.data(), vertices.size() * sizeof(vertices[0]), indices.data(),
-               static_cast<uint32_t>(indices.size()));
+  float wet_x = ground.ocean_inner_x;  // the footprint's end inland: where the bed leaves the sheet
+  for (size_t i = 1; i < bed.size(); ++i)
+    if (std::min(bed[i - 1].y, bed[i].y) < sheet) wet_x = std::max(wet_x, bed[i].x);
+  w.footprint = {glm::vec3(ground.ocean_inner_x, sheet, ground.z_min),
+                 glm::vec3(wet_x, sheet, ground.z_max)};
+  return w;
 }
 
-void GroundPass::draw(const FrameContext& frame) const {
-  if (mesh_.index_count() == 0) return;
+void GroundPass::set_ground(const GroundDesc& ground) {
+  WorldGround w;  // once per ground, not per frame
+  if (ground.surroundings)
+    w = build_world_ground(ground, see_through_);
+  else
+    build_ground_mesh(ground.profile, ground.world_scale, ground.z_min, ground.z_max,
+                      w.shown.vertices, w.shown.indices);
+  footprint_ = w.footprint;
+  for (auto [mesh, data] : {std::pair{&shown_, &w.shown}, std::pair{&under_sheet_, &w.under_sheet}})
+    mesh->upload(data->vertices.data(), data->vertices.size() * sizeof(GroundVertex),
+                 data->indices.data(), static_cast<uint32_t>(data->indices.size()));
+}
+
+void GroundPass::draw_under_sheet(const FrameContext& frame) const {
+  if (under_sheet_.index_count() == 0) return;
+  // The footprint's corners on the screen, in pixels; none may lie behind the eye.
+  glm::vec2 lo(1e30f), hi(-1e30f);
+  bool whole_screen = false;
+  for (int c = 0; c < 4; ++c) {
+    const glm::vec4 clip =
+        frame.view_proj * glm::vec4(c & 1 ? footprint_[1].x : footprint_[0].x, footprint_[0].y,
+                                    c & 2 ? footprint_[1].z : footprint_[0].z, 1.0f);
+    if (!(clip.w > frame.near_plane)) whole_screen = true;
+    const glm::vec2 pixel =
+        (glm::vec2(clip) / clip.w * 0.5f + 0.5f) *
+        glm::vec2(static_cast<float>(frame.width), static_cast<float>(frame.height));
+    lo = glm::min(lo, pixel);
+    hi = glm::max(hi, pixel);
+  }
+  if (!whole_screen) {
+    const int x0 = std::clamp(static_cast<int>(std::floor(lo.x)) - 1, 0, frame.width);
+    const int y0 = std::clamp(static_cast<int>(std::floor(lo.y)) - 1, 0, frame.height);
+    const int x1 = std::clamp(static_cast<int>(std::ceil(hi.x)) + 1, 0, frame.width);
+    const int y1 = std::clamp(static_cast<int>(std::ceil(hi.y)) + 1, 0, frame.height);
+    if (x1 <= x0 || y1 <= y0) return;
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x0, y0, x1 - x0, y1 - y0);
+  }
+  draw(frame, under_sheet_);
+  glDisable(GL_SCISSOR_TEST);
+}
+
+void GroundPass::draw(const FrameContext& frame, const MeshBuffers& mesh) const {
+  if (mesh.index_count() == 0) return;
   glUseProgram(program_);
   glUniformMatrix4fv(view_proj_, 1, GL_FALSE, glm::value_ptr(frame.view_proj));
-  glUniform3fv(sun_dir_, 1, glm::value_ptr(frame.sun));
-  mesh_.draw();
+  mesh.draw();
 }
 
 }  // namespace breakwave::engine::detail

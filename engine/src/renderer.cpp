@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstddef>
+#include <ctime>
 #include <string>
 
 #include "gl_api.hpp"
@@ -36,11 +37,11 @@ struct Renderer::Impl {
   detail::PassTimer<kRenderPassNames.size()> timer;
   bool timing = false;  // this frame's passes are timed
 
-  std::array<double, kRenderPassNames.size()> pass_wall_ms{};
+  std::array<double, kRenderPassNames.size()> pass_wall_ms{}, pass_cpu_ms{};
 
   // Runs `pass`; when timing, between timer queries and between two glFinish calls, so its
-  // wall time is its own (a software rasterizer such as llvmpipe runs a pass's work when
-  // it is flushed, which its timer queries do not follow).
+  // wall and CPU time are its own (a software rasterizer such as llvmpipe runs a pass's
+  // work when it is flushed, which its timer queries do not follow).
   template <typename F>
   void run(RenderPass pass, F&& f) {
     if (!timing) {
@@ -49,11 +50,14 @@ struct Renderer::Impl {
     }
     glFinish();
     const auto start = Clock::now();
+    const std::clock_t cpu_start = std::clock();
     timer.begin(static_cast<size_t>(pass));
     f();
     timer.end();
     glFinish();
     pass_wall_ms[static_cast<size_t>(pass)] = ms_since(start);
+    pass_cpu_ms[static_cast<size_t>(pass)] =
+        1000.0 * static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   }
 };
 
@@ -66,7 +70,7 @@ Result<std::unique_ptr<Renderer>> Renderer::create(const RendererSettings& setti
   Impl& m = *r->impl_;
   if (Status s = m.ground.create(settings); !s.ok()) return s;
   if (Status s = m.water.create(settings); !s.ok()) return s;
-  m.ocean.create();
+  if (Status s = m.ocean.create(settings); !s.ok()) return s;
   if (Status s = m.sky.create(settings); !s.ok()) return s;
   if (Status s = m.spray.create(settings); !s.ok()) return s;
   if (Status s = r->resize(settings.width, settings.height); !s.ok()) return s;
@@ -129,6 +133,7 @@ void Renderer::draw(const OrbitCamera& camera) {
   m.timing = t.pass_times;
   m.timer.start_frame();
   m.pass_wall_ms.fill(0.0);
+  m.pass_cpu_ms.fill(0.0);
 
   glBindFramebuffer(GL_FRAMEBUFFER, m.scene.framebuffer());
   glViewport(0, 0, frame.width, frame.height);
@@ -156,7 +161,13 @@ void Renderer::draw(const OrbitCamera& camera) {
   }
   const detail::WaterInputs inputs{m.sky.cube_map(), m.behind.color(), m.behind.depth()};
   m.run(RenderPass::water, [&] { m.water.draw(frame, t, inputs); });
-  if (!m.ocean.empty()) m.run(RenderPass::ocean, [&] { m.ocean.draw(frame, t, m.water, inputs); });
+  // The ocean, and after it the bed it covers (ground_pass.hpp): of that only what shows
+  // through the wave's footprint is shaded. Timed as the ocean's.
+  if (!m.ocean.empty())
+    m.run(RenderPass::ocean, [&] {
+      m.ocean.draw(frame, t);
+      m.ground.draw_under_sheet(frame);
+    });
   // The sky after ground and water, so no sky pixel is shaded only to be covered.
   m.run(RenderPass::sky, [&] { m.sky.draw(frame); });
   if (t.spray) m.run(RenderPass::spray, [&] { m.spray.draw(frame); });
@@ -172,6 +183,7 @@ void Renderer::finish() {
   timings_.pass_gpu_ms.fill(0.0);
   if (impl_->timing) impl_->timer.collect(timings_.pass_gpu_ms);
   timings_.pass_wall_ms = impl_->pass_wall_ms;
+  timings_.pass_cpu_ms = impl_->pass_cpu_ms;
 }
 
 Status Renderer::read_pixels(Image& out) {

@@ -111,6 +111,8 @@ Status play(const Options& o, tools::Session& s, engine::Renderer* renderer, Run
       run.phases.push_back({std::string("pass ") + name, {}});
     for (const char* name : engine::kRenderPassNames)
       run.phases.push_back({std::string("gpu ") + name, {}});
+    for (const char* name : engine::kRenderPassNames)
+      run.phases.push_back({std::string("cpu ") + name, {}});
   }
   const float aspect = static_cast<float>(o.width) / static_cast<float>(o.height);
   const View view = engine::make_view(s.camera, aspect, true);
@@ -151,6 +153,7 @@ Status play(const Options& o, tools::Session& s, engine::Renderer* renderer, Run
     if (o.pass_times) {
       for (double v : rt.pass_wall_ms) run.phases[i++].ms.push_back(v);
       for (double v : rt.pass_gpu_ms) run.phases[i++].ms.push_back(v);
+      for (double v : rt.pass_cpu_ms) run.phases[i++].ms.push_back(v);
     }
     run.triangles.push_back(static_cast<double>(s.geometry.indices.size() / 3));
     run.sprites.push_back(static_cast<double>(s.geometry.sprites.size()));
@@ -270,7 +273,7 @@ int main(int argc, char** argv) {
                "the slab only: no ocean, no ground beyond the slab (what each costs)");
   app.add_flag("--pass-times", o.pass_times,
                "time each render pass: 'pass' rows between glFinish calls (wall), 'gpu' rows from "
-               "GL timer queries");
+               "GL timer queries, 'cpu' rows the process's CPU time between the glFinish calls");
   app.add_flag("--hash", o.hash, "print a hash of the built surfaces of the measured frames");
   tools::add_source_options(app, o.source, 65536);
   tools::add_view_options(app, o.view);

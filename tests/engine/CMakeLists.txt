@@ -7,7 +7,7 @@ if(TARGET breakwave_engine)
     BREAKWAVE_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
     BREAKWAVE_IMAGE_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
   target_include_directories(engine_image_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
-  breakwave_test(engine_unit_test SOURCES image_compare_test.cpp ground_mesh_test.cpp camera_test.cpp hero_views_test.cpp
+  breakwave_test(engine_unit_test SOURCES image_compare_test.cpp ground_mesh_test.cpp world_passes_test.cpp camera_test.cpp hero_views_test.cpp
                  LIBS breakwave::engine LABELS unit)
   target_include_directories(engine_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 endif()

@@ -12,7 +12,9 @@
 //      create(), Schlick Fresnel, Beer-Lambert absorption (depth colour), light through the
 //      thin lip, a sun glint and procedural foam (shaders/foam.glsl);
 //   4. ocean: with surroundings, a still-water sheet around the wave to the horizon, shaded
-//      by the same water program;
+//      as the wave's water is where it lies still, with the bed it shows computed in its
+//      shader (no texture reads; the ground under it is not drawn but where it can show
+//      through the wave's footprint);
 //   5. sky: the cube map's procedural sky, per pixel, only where nothing else was drawn;
 //   6. spray: soft point sprites (Gaussian falloff), alpha-blended, sized by distance.
 // The result stays in the renderer's framebuffer: read_pixels() or present().
@@ -84,9 +86,12 @@ struct RenderTimings {
   // With RenderToggles::pass_times, per pass (RenderPass order; 0 for a pass that did not
   // run): the GPU time from a GL timer query, collected by finish(), and the wall time of
   // the pass between two glFinish calls (what a software rasterizer's pass costs; the
-  // finishes serialise the frame, so time the whole frame without pass_times).
+  // finishes serialise the frame, so time the whole frame without pass_times), and the
+  // process's CPU time over the same span (std::clock: a software rasterizer's threads
+  // included; unlike the wall time, it does not grow when other work shares the cores).
   std::array<double, 6> pass_gpu_ms{};
   std::array<double, 6> pass_wall_ms{};
+  std::array<double, 6> pass_cpu_ms{};
   uint32_t triangles = 0;
   uint32_t sprites = 0;
 };
