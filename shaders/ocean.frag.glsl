@@ -14,6 +14,7 @@ in vec3 v_ray;
 in float v_depth;
 flat in float v_slope;
 flat in vec4 v_beyond;
+flat in vec3 v_lit, v_lit_lo, v_lit_hi;
 uniform vec3 u_eye;
 uniform vec3 u_forward;        // the camera's unit view direction: view depth = dot(ray, forward)
 uniform vec3 u_absorption;     // per-channel extinction [1/m]
@@ -48,21 +49,20 @@ void main() {
   // and the bed shows through a few metres of water). The thickness is a difference of
   // view depths, as the wave's water measures it from the depth buffer.
   vec3 sheet = u_eye + v_ray;
-  float slope = v_slope;
-  float t = to_bed(v_depth, 0.0, slope);
+  vec3 lit = v_lit;
+  float t = to_bed(v_depth, 0.0, v_slope);
   float x_bed = sheet.x + t * v_ray.x;
   if (x_bed > v_beyond.z || x_bed < v_beyond.x) {
     bool high = x_bed > v_beyond.z;
     float dx = (high ? v_beyond.z : v_beyond.x) - sheet.x;
-    slope = high ? v_beyond.w : v_beyond.y;
-    t = to_bed(v_depth - v_slope * dx, dx, slope);
+    t = to_bed(v_depth - v_slope * dx, dx, high ? v_beyond.w : v_beyond.y);
+    lit = high ? v_lit_hi : v_lit_lo;
   }
   float thickness = t * dot(v_ray, u_forward);
   vec3 transmittance = exp(-u_absorption * thickness);  // Beer-Lambert
   vec3 refracted = mix(u_scatter_color, u_shallow_color, exp(-0.8 * thickness));
   if (transmittance.b > 0.004) {  // over deep water nothing shows through (most of the ocean)
-    vec3 bed_normal = normalize(vec3(-slope, 1.0, 0.0));  // build_ground_mesh's normal
-    vec3 bed = ground_lit(bed_normal) * ground_ripple(sheet.xz + t * v_ray.xz);
+    vec3 bed = lit * ground_ripple(sheet.xz + t * v_ray.xz);
     refracted = mix(refracted, bed, transmittance);
   }
 #endif

@@ -65,10 +65,10 @@ OceanPass::~OceanPass() {
 Status OceanPass::create(const RendererSettings& s) {
   const glm::vec3 sun = glm::normalize(s.sun_direction);
   for (bool lean : {false, true}) {
-    Result<GLuint> built =
-        build_program({"version330.glsl", "ocean.vert.glsl"},
-                      {"version330.glsl", lean ? "water_lean.glsl" : "none.glsl", "sky_common.glsl",
-                       "ground_common.glsl", "ocean.frag.glsl"});
+    Result<GLuint> built = build_program(
+        {"version330.glsl", "sky_common.glsl", "ground_common.glsl", "ocean.vert.glsl"},
+        {"version330.glsl", lean ? "water_lean.glsl" : "none.glsl", "sky_common.glsl",
+         "ground_common.glsl", "ocean.frag.glsl"});
     if (!built) return built.status();
     Program& p = lean ? lean_ : full_;
     p.id = built.value();
