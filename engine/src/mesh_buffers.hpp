@@ -38,6 +38,8 @@ class MeshBuffers {
     index_count_ = index_count;
   }
   uint32_t index_count() const { return index_count_; }
+  // Binds the vertex array, for draws of parts of the mesh.
+  void bind() const { glBindVertexArray(vao_); }
   // Binds the vertex array (for draws of the same mesh with other programs) and draws.
   void draw() const {
     glBindVertexArray(vao_);

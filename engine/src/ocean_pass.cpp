@@ -100,6 +100,7 @@ Status OceanPass::create(const RendererSettings& s) {
   glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, kStride,
                         reinterpret_cast<void*>(offsetof(OceanVertex, x_lo)));
   glBindVertexArray(0);
+  see_through_ = see_through_distance(s.water_absorption);
   return Status::Ok();
 }
 
@@ -116,23 +117,69 @@ void OceanPass::set_ground(const GroundDesc& ground) {
         widening_breaks(ground.ocean_inner_x, std::max(shore_x, ground.ocean_inner_x + 1e-3f), step,
                         ground.reach, 4);
     const std::vector<float> z = widening_breaks(ground.z_min, ground.z_max, step, ground.reach, 4);
-    build_ocean_sheet(world_bed(ground), x, z, sheet_level(ground), ground.ocean_inner_x,
-                      ground.z_min, ground.z_max, vertices, indices);
+    sheet_ = sheet_level(ground);
+    build_ocean_sheet(world_bed(ground), x, z, sheet_, ground.ocean_inner_x, ground.z_min,
+                      ground.z_max, vertices, indices);
+  }
+  cells_.clear();
+  for (size_t c = 0; c + 6 <= indices.size(); c += 6) {  // {a, c, b, b, c, d}: a and d span it
+    const OceanVertex &a = vertices[indices[c]], &d = vertices[indices[c + 5]];
+    const bool level = a.slope == 0.0f && a.slope_lo == 0.0f && a.slope_hi == 0.0f;
+    cells_.push_back({a.px, d.px, a.pz, d.pz, a.depth, level});
   }
   mesh_.upload(vertices.data(), vertices.size() * sizeof(OceanVertex), indices.data(),
                static_cast<uint32_t>(indices.size()));
 }
 
-void OceanPass::draw(const FrameContext& frame, const RenderToggles& toggles) const {
-  if (mesh_.index_count() == 0 || toggles.wireframe) return;
-  const Program& p = toggles.refraction ? full_ : lean_;
+void OceanPass::use(const Program& p, const FrameContext& frame) const {
   glUseProgram(p.id);
   glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, glm::value_ptr(frame.view_proj));
   glUniform3fv(p.eye, 1, glm::value_ptr(frame.eye));
   // The view matrix's third row is the camera's -forward.
   const glm::vec3 forward(-frame.view[0][2], -frame.view[1][2], -frame.view[2][2]);
   glUniform3fv(p.forward, 1, glm::value_ptr(forward));
-  mesh_.draw();
+}
+
+void OceanPass::draw(const FrameContext& frame, const RenderToggles& toggles) const {
+  if (mesh_.index_count() == 0 || toggles.wireframe) return;
+  const float height = frame.eye.y - sheet_;  // of the eye above the sheet
+  if (!toggles.refraction || !(height > 0.0f)) {
+    use(toggles.refraction ? full_ : lean_, frame);
+    mesh_.draw();
+    return;
+  }
+  // Over a level bed a view ray goes depth / height farther to the bed than to the sheet,
+  // so the thickness it crosses is at least depth / height times the cell's least view
+  // depth (view depth is linear: least at a corner). Where that is past the see-through
+  // distance, the bed and the shallows' colour do not show (under 1/256): the lean
+  // program's deep-water colour is the same picture.
+  const glm::vec3 forward(-frame.view[0][2], -frame.view[1][2], -frame.view[2][2]);
+  const float base = forward.y * sheet_ - glm::dot(frame.eye, forward);
+  for (int k = 0; k < 2; ++k) {
+    counts_[k].clear();
+    offsets_[k].clear();
+  }
+  int previous = -1;
+  for (size_t c = 0; c < cells_.size(); ++c) {
+    const Cell& cell = cells_[c];
+    const float least_depth = base + std::min(forward.x * cell.x0, forward.x * cell.x1) +
+                              std::min(forward.z * cell.z0, forward.z * cell.z1);
+    const int lean = cell.level && cell.depth / height * least_depth > see_through_ ? 1 : 0;
+    if (lean == previous) {
+      counts_[lean].back() += 6;
+    } else {
+      counts_[lean].push_back(6);
+      offsets_[lean].push_back(reinterpret_cast<const void*>(c * 6 * sizeof(uint32_t)));
+    }
+    previous = lean;
+  }
+  mesh_.bind();
+  for (int k = 0; k < 2; ++k) {
+    if (counts_[k].empty()) continue;
+    use(k == 1 ? lean_ : full_, frame);
+    glMultiDrawElements(GL_TRIANGLES, counts_[k].data(), GL_UNSIGNED_INT, offsets_[k].data(),
+                        static_cast<GLsizei>(counts_[k].size()));
+  }
 }
 
 }  // namespace breakwave::engine::detail

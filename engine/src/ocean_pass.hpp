@@ -53,8 +53,22 @@ class OceanPass {
     GLuint id = 0;
     GLint view_proj = -1, eye = -1, forward = -1;
   };
+  // A cell of the sheet (6 indices, in index order) and what decides, per frame, whether
+  // its bed can show: where it cannot, the lean program gives the same colour for less.
+  struct Cell {
+    float x0, x1, z0, z1;
+    float depth;  // of the bed, where `level` (the bed under the cell and beyond it is flat)
+    bool level;
+  };
+  void use(const Program& p, const FrameContext& frame) const;
+
   Program full_, lean_;  // seeing the bed, or the lean path's deep-water colour
   MeshBuffers mesh_;
+  std::vector<Cell> cells_;
+  float sheet_ = 0.0f, see_through_ = 0.0f;
+  // Per frame, reused: runs of cells for glMultiDrawElements, [0] full, [1] lean.
+  mutable std::vector<GLsizei> counts_[2];
+  mutable std::vector<const void*> offsets_[2];
 };
 
 }  // namespace breakwave::engine::detail
