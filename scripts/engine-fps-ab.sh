@@ -9,7 +9,8 @@
 # missing). Each round runs both benches at the default settings and at --full-quality,
 # which one goes first alternating by round. Prints every run (with the load average
 # before it), then per setting the median fps and CPU ms per frame of each and the ratios
-# new / old (fps) and old / new (CPU: above 1 is faster).
+# new / old (fps) and old / new (CPU: above 1 is faster). NEW_ARGS adds arguments to this
+# tree's bench only (e.g. NEW_ARGS=--no-world: what the world around the wave costs).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 old_rev=${1:-36ddf03} rounds=${2:-3} frames=${3:-300}
@@ -37,9 +38,9 @@ bake "$PWD/build/bake/breakwave-bake" "$PWD" "$PWD/out/beach.bwave"
 results=$(mktemp)
 trap 'rm -f "$results"' EXIT
 run() {  # run NAME MODE BENCH ASSET
-  local load log fps cpu
+  local load log fps cpu  # $5: extra arguments (unquoted: words)
   load=$(cut -d' ' -f1 /proc/loadavg)
-  log=$("$3" "$4" --frames "$frames" --lines 256 --size 1280x720 $([ "$2" = full ] && echo --full-quality))
+  log=$("$3" "$4" --frames "$frames" --lines 256 --size 1280x720 $([ "$2" = full ] && echo --full-quality) ${5:-})
   fps=$(echo "$log" | sed -n 's/^  fps \([0-9.]*\).*/\1/p')
   cpu=$(echo "$log" | sed -n 's/^  cpu time \([0-9.]*\).*/\1/p')
   echo "$1 $2 $fps $cpu" >> "$results"
@@ -49,15 +50,15 @@ for r in $(seq "$rounds"); do
   for mode in default full; do
     if [ $((r % 2)) = 1 ]; then
       run old "$mode" "$old_dir/build/engine/breakwave-bench" "$old_dir/out/beach.bwave"
-      run new "$mode" "$new_bench" out/beach.bwave
+      run new "$mode" "$new_bench" out/beach.bwave "${NEW_ARGS:-}"
     else
-      run new "$mode" "$new_bench" out/beach.bwave
+      run new "$mode" "$new_bench" out/beach.bwave "${NEW_ARGS:-}"
       run old "$mode" "$old_dir/build/engine/breakwave-bench" "$old_dir/out/beach.bwave"
     fi
   done
 done
 median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-echo "medians of $rounds rounds, $frames frames each (old = $old_rev, new = $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- engine shaders || echo '+changes'))"
+echo "medians of $rounds rounds, $frames frames each (old = $old_rev, new = $(git rev-parse --short HEAD)$(git diff --quiet HEAD -- engine shaders || echo '+changes') ${NEW_ARGS:-})"
 for mode in default full; do
   of=$(awk -v m="$mode" '$1 == "old" && $2 == m { print $3 }' "$results" | median)
   nf=$(awk -v m="$mode" '$1 == "new" && $2 == m { print $3 }' "$results" | median)
