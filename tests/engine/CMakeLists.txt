@@ -10,7 +10,7 @@ if(TARGET breakwave_engine)
   target_include_directories(engine_image_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
   # coast_scene_test: the tools' coast scene through the tools' set-up (engine/tools).
   target_include_directories(engine_image_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/tools)
-  breakwave_test(engine_unit_test SOURCES image_compare_test.cpp ground_mesh_test.cpp camera_test.cpp hero_views_test.cpp
+  breakwave_test(engine_unit_test SOURCES image_compare_test.cpp ground_mesh_test.cpp world_passes_test.cpp camera_test.cpp hero_views_test.cpp
                  LIBS breakwave::engine LABELS unit)
   target_include_directories(engine_unit_test PRIVATE ${PROJECT_SOURCE_DIR}/engine/src)
 endif()
