@@ -3,9 +3,9 @@
 // is foam: where foam is low, a thin lace along the cells' borders (the residual foam on a
 // bore's back); as it grows the lace thickens and brightens and the holes close, to a
 // white sheet on the lip. The local cover wanders in patches, so the foam's edge breaks
-// up. The cells are stretched along x, the way a breaker drags its foam into streaks, and
-// lie in world space (height folded in, for the steep lip), so they are
-// the same from frame to frame; where a cell is smaller than about two pixels the pattern
+// up. The cells are stretched along the flow, the way a breaker drags its foam into
+// streaks, and lie in world space (in two planes, see foam_cover), so they are the same
+// from frame to frame; where a cell is smaller than about two pixels the pattern
 // gives way to its mean cover, so distant foam does not shimmer. No texture, so the lean
 // path can use it too. u_foam_scale: cells per metre.
 uniform float u_foam_scale;
@@ -54,14 +54,9 @@ float foam_value_noise(vec2 p) {
   return mix(mix(a, b, s.x), mix(d, e, s.x), s.y);
 }
 
-// For the vertex foam `amount` at world point `p`: (fraction of the pixel that is foam,
-// its brightness: 1 deep in the foam, less at its rims).
-vec2 foam_cover(float amount, vec3 p) {
-  // Below 0.12 the lace below has no width anywhere (cover < 0.19): skip the pattern.
-  if (amount <= 0.12) return vec2(0.0);
-  // Streaks along the flow (x); the lip and the bore are steep: fold the height in.
-  vec2 q = vec2((p.x + 0.7 * p.y) * 0.7, p.z) * u_foam_scale;
-  float pixel = length(fwidth(q));  // cells per pixel
+// The pattern in one plane: (fraction of the pixel that is foam, its brightness) for the
+// vertex foam `amount` at pattern point `q` [cells], `pixel` cells per pixel.
+vec2 foam_lace(float amount, vec2 q, float pixel) {
   // Patches a few cells wide: the local cover wanders around the runtime's amount.
   float a = clamp(amount * (0.45 + 1.1 * foam_value_noise(q * 0.3 + 5.0)), 0.0, 1.0);
   vec3 cell = foam_cells(q);
@@ -79,6 +74,28 @@ vec2 foam_cover(float amount, vec3 p) {
   float far = smoothstep(0.25, 0.6, pixel);
   float mean = 0.8 * smoothstep(0.12, 1.0, amount);
   return vec2(mix(pattern, mean, far), mix(shade, 0.85, far));
+}
+
+// For the vertex foam `amount` at world point `p` with normal `n`: (fraction of the pixel
+// that is foam, its brightness: 1 deep in the foam, less at its rims).
+vec2 foam_cover(float amount, vec3 p, vec3 n) {
+  // Below 0.12 the lace below has no width anywhere (cover < 0.19): skip the pattern.
+  if (amount <= 0.12) return vec2(0.0);
+  // A plane pattern stretches into streaks where the surface is edge-on to its plane, and
+  // a curl is edge-on to any one plane somewhere (one plane under the old single projection
+  // hung icicles down the face below the lip). So two planes, both containing z: the
+  // ground plane where the surface is flatter than about 45 degrees, the vertical plane
+  // where it is steeper, so neither is stretched by more than about 2; they crossfade
+  // between 32 and 60 degrees (both evaluated only there). Streaks along the flow:
+  // stretched along x, and along y on the steep face (where the flow runs up the lip).
+  vec2 q_flat = vec2(p.x * 0.7, p.z) * u_foam_scale;
+  vec2 q_steep = vec2(p.y * 0.7, p.z) * u_foam_scale;
+  float pixel_flat = length(fwidth(q_flat)), pixel_steep = length(fwidth(q_steep));
+  float flat_share = smoothstep(0.5, 0.85, abs(n.y) / max(length(n.xy), 1e-4));
+  if (flat_share >= 1.0) return foam_lace(amount, q_flat, pixel_flat);
+  if (flat_share <= 0.0) return foam_lace(amount, q_steep, pixel_steep);
+  return mix(foam_lace(amount, q_steep, pixel_steep), foam_lace(amount, q_flat, pixel_flat),
+             flat_share);
 }
 
 // Foam's own colour: bubbles scatter light many times, so foam is bright white from every

@@ -122,7 +122,7 @@ void main() {
   vec3 scattered = u_shallow_color * u_sun_color * thin * (0.35 + 0.65 * against_sun * against_sun);
 
   color += scattered;
-  vec2 foam = foam_cover(v_foam, v_world);
+  vec2 foam = foam_cover(v_foam, v_world, n);
   color += u_sun_color * glint * 3.0 * (1.0 - foam.x);
   color = mix(color, foam.y * foam_radiance(n, u_sun_dir, u_sun_color), foam.x);
 
