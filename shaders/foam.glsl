@@ -58,8 +58,12 @@ float foam_value_noise(vec2 p) {
 // vertex foam `amount` at pattern point `q` [cells], `pixel` cells per pixel.
 vec2 foam_lace(float amount, vec2 q, float pixel) {
   // Patches a few cells wide: the local cover wanders around the runtime's amount.
-  float a = clamp(amount * (0.45 + 1.1 * foam_value_noise(q * 0.3 + 5.0)), 0.0, 1.0);
-  vec3 cell = foam_cells(q);
+  float patches = foam_value_noise(q * 0.3 + 5.0);
+  float a = clamp(amount * (0.45 + 1.1 * patches), 0.0, 1.0);
+  // The same noise bends the lattice (a domain warp, up to 0.8 cells along the diagonal):
+  // the cells shear and vary in size from patch to patch instead of a regular net, for
+  // no more noise lookups.
+  vec3 cell = foam_cells(q + 1.6 * (patches - 0.5));
   // Foam is a lace along the cells' borders (F2 - F1 small) around holes of clear water;
   // as the cover grows the lace widens and the holes close (each cell's hole its own
   // size), to a sheet. The rim is soft, at least a pixel wide.
