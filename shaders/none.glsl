@@ -1,1 +1,1 @@
-// Nothing: stands where an optional #define file (water_lean.glsl, water_flat.glsl) is not wanted.
+// Nothing: stands where an optional #define file (water_lean.glsl, water_plain.glsl) is not wanted.

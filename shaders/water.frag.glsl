@@ -1,10 +1,8 @@
 // Water: Schlick-Fresnel blend of the sky's reflection and the refracted scene below,
 // the latter absorbed by the thickness of water the ray crosses (depth colour); light
-// scattered through a thin lip; a sun glint; foam (foam.glsl). The wave mesh and the
-// ocean around it (renderer's ocean pass) both use this program, so they shade alike.
-// Assembled after version330.glsl (and water_lean.glsl for the lean path, water_flat.glsl
-// for the ocean: a flat sheet at still water has no tilt to bend the refraction by, no
-// crest to light through and no foam, so those terms, zero there, are not evaluated),
+// scattered through a thin lip; a sun glint; foam (foam.glsl). Assembled after
+// version330.glsl (and water_lean.glsl for the lean path, water_plain.glsl for the
+// triangles without foam or swash film, where those terms are zero and not evaluated),
 // sky_common.glsl, which declares u_sun_dir and u_sun_color, and foam.glsl. The lean path
 // reads no texture: the deep-water colour stands for what is below, and the sky is
 // evaluated per pixel (on llvmpipe cheaper than the cube-map fetch; measured 4-6 ms of
@@ -28,7 +26,7 @@ uniform vec3 u_shallow_color;      // in-scattered colour of thin water (the lit
 uniform float u_refraction_scale;  // screen-space offset per unit normal tilt per metre
 uniform float u_glint_power;
 uniform vec2 u_crest;              // (still-water y [m], 1 / wave height [1/m])
-#ifndef BREAKWAVE_FLAT_WATER
+#ifndef BREAKWAVE_PLAIN_WATER
 const int kGroundSamples = 128;
 uniform float u_ground[kGroundSamples];  // ground profile height [m] at evenly spaced x
 // (x of the first sample [m], samples per metre, film height where the fade starts [m],
@@ -46,7 +44,7 @@ float linear_depth(float d) {
   return n * f / (f - d * (f - n));
 }
 
-#ifndef BREAKWAVE_FLAT_WATER
+#ifndef BREAKWAVE_PLAIN_WATER
 // The ground's height under x (linear between samples, flat beyond the ends).
 float ground_height(float x) {
   float t = clamp((x - u_ground_x.x) * u_ground_x.y, 0.0, float(kGroundSamples - 1));
@@ -66,7 +64,7 @@ void main() {
   float m = 1.0 - cos_theta, m2 = m * m;
   float fresnel = kF0 + (1.0 - kF0) * (m2 * m2 * m);  // Schlick 1994; (1 - cos)^5 without pow()
   vec3 r = reflect(-v, n);
-#if defined(BREAKWAVE_LEAN_WATER) || defined(BREAKWAVE_FLAT_WATER)
+#ifdef BREAKWAVE_LEAN_WATER
   vec3 reflected = sky_radiance(r);  // the same sky as the cube map, cheaper than its fetch on llvmpipe
 #else
   vec3 reflected = texture(u_sky, r).rgb;
@@ -79,10 +77,6 @@ void main() {
     vec2 uv = gl_FragCoord.xy * u_inv_viewport;
     float surface = linear_depth(gl_FragCoord.z);
     float behind = linear_depth(texture(u_scene_depth, uv).r);
-#ifdef BREAKWAVE_FLAT_WATER
-    vec2 uv_bent = uv;
-    float behind_bent = behind;
-#else
     // Bend the lookup by the view-space tilt of the normal, more through thicker water.
     vec2 tilt = (mat3(u_view) * n).xy;
     vec2 uv_bent = uv - tilt * u_refraction_scale * min(behind - surface, 1.0) / surface;
@@ -91,27 +85,16 @@ void main() {
       uv_bent = uv;
       behind_bent = behind;
     }
-#endif
     float thickness = max(behind_bent - surface, 0.0);
     vec3 transmittance = exp(-u_absorption * thickness);  // Beer-Lambert
     // Depth colour: shallow water in-scatters a lighter green-blue, deep water the dark one.
     vec3 body = mix(u_scatter_color, u_shallow_color, exp(-0.8 * thickness));
-#ifdef BREAKWAVE_FLAT_WATER
-    // Over deep water nothing shows through: skip the fetch (most of the open ocean).
-    refracted = body;
-    if (transmittance.b > 0.004) refracted = mix(body, texture(u_scene_color, uv_bent).rgb, transmittance);
-#else
     refracted = mix(body, texture(u_scene_color, uv_bent).rgb, transmittance);
-#endif
   }
 #endif
 
   vec3 color = mix(refracted, reflected, fresnel);
   float glint = pow(max(dot(r, u_sun_dir), 0.0), u_glint_power);
-#ifdef BREAKWAVE_FLAT_WATER
-  color += u_sun_color * glint * 3.0;
-  o_color = vec4(color, 1.0);
-#else
   // Light through the thin lip: no depth of the wave itself is at hand, so the thickness
   // is estimated from cues: the underside of a curl (the normal faced away), high on the
   // crest, and seen edge-on (a sheet is thinnest along its normal, so a grazing view sees
@@ -122,6 +105,10 @@ void main() {
   vec3 scattered = u_shallow_color * u_sun_color * thin * (0.35 + 0.65 * against_sun * against_sun);
 
   color += scattered;
+#ifdef BREAKWAVE_PLAIN_WATER
+  color += u_sun_color * glint * 3.0;
+  o_color = vec4(color, 1.0);
+#else
   vec2 foam = foam_cover(v_foam, v_world, n);
   color += u_sun_color * glint * 3.0 * (1.0 - foam.x);
   color = mix(color, foam.y * foam_radiance(n, u_sun_dir, u_sun_color), foam.x);

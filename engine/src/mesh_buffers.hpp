@@ -40,6 +40,13 @@ class MeshBuffers {
   uint32_t index_count() const { return index_count_; }
   // Binds the vertex array, for draws of parts of the mesh.
   void bind() const { glBindVertexArray(vao_); }
+  // Draws `count` indices from index `first`.
+  void draw_range(uint32_t first, uint32_t count) const {
+    if (count == 0) return;
+    glBindVertexArray(vao_);
+    glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(count), GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(size_t(first) * sizeof(uint32_t)));
+  }
   // Binds the vertex array (for draws of the same mesh with other programs) and draws.
   void draw() const {
     glBindVertexArray(vao_);

@@ -11,30 +11,32 @@
 namespace breakwave::engine::detail {
 namespace {
 
-constexpr int kGroundSamples = 128;  // water.frag.glsl's kGroundSamples
 // The swash film (x the wave height): transparent up to kSwashStart above the ground, then
 // a wet veil, then opaque at kSwashStart + kSwashFade. The beach's outlines end 0.15-0.55
 // wave heights above the ground (the tops of the last particles).
 constexpr float kSwashStart = 0.3f;
 constexpr float kSwashFade = 0.3f;
+// foam.glsl's foam_cover: at or below this vertex foam there is no pattern.
+constexpr float kFoamShown = 0.12f;
 
 }  // namespace
 
 WaterPass::~WaterPass() {
-  for (GLuint p : {water_.id, lean_.id, flat_.id, flat_lean_.id, line_program_})
+  for (GLuint p : {water_.id, lean_.id, plain_.id, plain_lean_.id, line_program_})
     if (p) glDeleteProgram(p);
 }
 
 Status WaterPass::create(const RendererSettings& s) {
-  // The four variants of water.frag.glsl: refracting or lean, wave or flat ocean.
+  // The four variants of water.frag.glsl: refracting or lean, with the foam and swash terms
+  // or plain (the triangles where both are zero).
   for (bool lean : {false, true})
-    for (bool flat : {false, true}) {
+    for (bool plain : {false, true}) {
       Result<GLuint> built = build_program(
           {"water.vert.glsl"}, {"version330.glsl", lean ? "water_lean.glsl" : "none.glsl",
-                                flat ? "water_flat.glsl" : "none.glsl", "sky_common.glsl",
+                                plain ? "water_plain.glsl" : "none.glsl", "sky_common.glsl",
                                 "foam.glsl", "water.frag.glsl"});
       if (!built) return built.status();
-      (flat ? (lean ? flat_lean_ : flat_) : (lean ? lean_ : water_)).id = built.value();
+      (plain ? (lean ? plain_lean_ : plain_) : (lean ? lean_ : water_)).id = built.value();
     }
   Result<GLuint> line = build_program({"water.vert.glsl"}, {"line.frag.glsl"});
   if (!line) return line.status();
@@ -44,7 +46,7 @@ Status WaterPass::create(const RendererSettings& s) {
 
   const glm::vec3 sun = glm::normalize(s.sun_direction);
   for (Program* program :
-       {&water_, &lean_, &flat_, &flat_lean_}) {  // lean ones lack the textures (-1)
+       {&water_, &lean_, &plain_, &plain_lean_}) {  // lean ones lack the textures (-1)
     Program& p = *program;
     auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
     p.view_proj = loc("u_view_proj");
@@ -54,7 +56,7 @@ Status WaterPass::create(const RendererSettings& s) {
     p.depth_params = loc("u_depth_params");
     p.crest = loc("u_crest");
     p.foam_scale = loc("u_foam_scale");
-    p.ground = loc("u_ground");  // -1 in the flat ocean's programs
+    p.ground = loc("u_ground");  // -1 in the plain programs
     p.ground_x = loc("u_ground_x");
     p.swash_x = loc("u_swash_x");
     glUseProgram(p.id);  // what is fixed at create
@@ -125,6 +127,10 @@ void WaterPass::set_world(const GroundDesc& ground) {
       swash_x = x0 + (static_cast<float>(i) - 1.0f) / per_metre;
       break;
     }
+  swash_x_ = swash_x;
+  ground_ = height;
+  ground_x0_ = x0, ground_per_metre_ = per_metre;
+  swash_top_ = (kSwashStart + kSwashFade) * wave_height_;
   for (const Program* p : {&water_, &lean_}) {
     glUseProgram(p->id);
     glUniform1fv(p->ground, kGroundSamples, height.data());
@@ -133,6 +139,14 @@ void WaterPass::set_world(const GroundDesc& ground) {
     glUniform1f(p->swash_x, swash_x);
   }
   glUseProgram(0);
+}
+
+float WaterPass::ground_height(float x) const {  // water.frag.glsl's ground_height
+  const float t = std::clamp((x - ground_x0_) * ground_per_metre_, 0.0f,
+                             static_cast<float>(kGroundSamples - 1));
+  const int i = std::min(static_cast<int>(t), kGroundSamples - 2);
+  const auto at = [&](int k) { return ground_[static_cast<size_t>(k)]; };
+  return at(i) + (at(i + 1) - at(i)) * (t - static_cast<float>(i));
 }
 
 void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
@@ -147,22 +161,36 @@ void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
     };
     reverse = distance2(idx.back()) < distance2(idx.front());
   }
-  const uint32_t* indices = idx.data();
-  if (reverse) {
-    reversed_.resize(idx.size());
-    const size_t triangles = idx.size() / 3;
-    for (size_t t = 0; t < triangles; ++t)  // whole triangles, so the winding is kept
-      for (size_t c = 0; c < 3; ++c) reversed_[t * 3 + c] = idx[(triangles - 1 - t) * 3 + c];
-    indices = reversed_.data();
+  // Plain triangles first, then those a foam or swash term may touch (any vertex over the
+  // foam threshold, the interpolated foam lying between the vertices', or with a film over
+  // the ground within a margin of the fade's top), each in draw order; draw() shades the two
+  // ranges with their own programs.
+  const float film_margin = 0.25f * wave_height_;  // the ground bends little over a triangle
+  const auto detailed = [&](uint32_t i) {
+    if (i >= vtx.size()) return true;  // a bad index: drawn as given, with the full program
+    const SurfaceVertex& v = vtx[i];
+    return v.foam > kFoamShown ||
+           (v.px > swash_x_ && v.py - ground_height(v.px) < swash_top_ + film_margin);
+  };
+  ordered_.clear();
+  detailed_.clear();
+  const size_t triangles = idx.size() / 3;
+  for (size_t k = 0; k < triangles; ++k) {
+    const size_t t = reverse ? triangles - 1 - k : k;  // whole triangles: the winding is kept
+    const uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
+    std::vector<uint32_t>& to = detailed(a) || detailed(b) || detailed(c) ? detailed_ : ordered_;
+    to.insert(to.end(), {a, b, c});
   }
-  mesh_.upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex), indices,
-               static_cast<uint32_t>(idx.size() / 3 * 3));
+  plain_indices_ = static_cast<uint32_t>(ordered_.size());
+  ordered_.insert(ordered_.end(), detailed_.begin(), detailed_.end());
+  mesh_.upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex), ordered_.data(),
+               static_cast<uint32_t>(ordered_.size()));
 }
 
 void WaterPass::use(const FrameContext& frame, const RenderToggles& toggles,
-                    const WaterInputs& inputs, bool flat) const {
+                    const WaterInputs& inputs, bool plain) const {
   const Program& p =
-      flat ? (toggles.refraction ? flat_ : flat_lean_) : (toggles.refraction ? water_ : lean_);
+      plain ? (toggles.refraction ? plain_ : plain_lean_) : (toggles.refraction ? water_ : lean_);
   glUseProgram(p.id);
   glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, glm::value_ptr(frame.view_proj));
   glUniformMatrix4fv(p.view, 1, GL_FALSE, glm::value_ptr(frame.view));
@@ -199,6 +227,9 @@ void WaterPass::draw(const FrameContext& frame, const RenderToggles& toggles,
     draw_lines(frame, 0.1f, 0.35f, 0.5f);
     return;
   }
+  const uint32_t all = mesh_.index_count();
+  use(frame, toggles, inputs, true);
+  mesh_.draw_range(0, plain_indices_);
   use(frame, toggles, inputs, false);
   // The lean path's swash edge fades out by blending (the colour buffer's alpha is kept);
   // the refracting one mixes in its copy of the scene.
@@ -206,7 +237,7 @@ void WaterPass::draw(const FrameContext& frame, const RenderToggles& toggles,
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   }
-  mesh_.draw();
+  mesh_.draw_range(plain_indices_, all - plain_indices_);
   glDisable(GL_BLEND);
   if (toggles.outlines) {
     glEnable(GL_POLYGON_OFFSET_LINE);

@@ -1,7 +1,8 @@
-// Pass 3: the wave's water surface (and the wireframe / outline overlays). Its program
-// also shades the ocean pass, so the two waters look alike.
+// Pass 3: the wave's water surface (and the wireframe / outline overlays). The ocean pass
+// shades still water the same way in its own program (ocean.frag.glsl).
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "breakwave/engine/renderer.hpp"
@@ -9,6 +10,8 @@
 #include "mesh_buffers.hpp"
 
 namespace breakwave::engine::detail {
+
+constexpr int kGroundSamples = 128;  // water.frag.glsl's kGroundSamples
 
 // The textures the refracting water reads.
 struct WaterInputs {
@@ -30,14 +33,15 @@ class WaterPass {
   // The world: the still-water level and wave height [m] (the lip's crest cue, the foam's
   // size, the swash edge's fade height) and the ground profile the swash edge fades over.
   void set_world(const GroundDesc& ground);
-  // Copies the surface, nearest-first when `eye` is given (see Renderer::upload).
+  // Copies the surface, nearest-first when `eye` is given (see Renderer::upload), the
+  // triangles without foam or swash film first (drawn with the plain program).
   void upload(const FrameGeometry& geometry, const glm::vec3* eye);
   uint32_t triangles() const { return mesh_.index_count() / 3; }
 
-  // Binds the shading program (lean without refraction; `flat` for the still-water
-  // ocean, the same model without the terms that are zero there) with this frame's uniforms.
+  // Binds the shading program (lean without refraction; `plain` without the foam and swash
+  // terms, for the triangles where they are zero) with this frame's uniforms.
   void use(const FrameContext& frame, const RenderToggles& toggles, const WaterInputs& inputs,
-           bool flat) const;
+           bool plain) const;
   void draw(const FrameContext& frame, const RenderToggles& toggles,
             const WaterInputs& inputs) const;
 
@@ -49,12 +53,21 @@ class WaterPass {
   };
   void draw_lines(const FrameContext& frame, float r, float g, float b) const;
 
-  Program water_, lean_, flat_, flat_lean_;
+  Program water_, lean_, plain_, plain_lean_;
   GLuint line_program_ = 0;
   GLint line_view_proj_ = -1, line_color_ = -1;
   MeshBuffers mesh_;
-  std::vector<uint32_t> reversed_;  // nearest-first order; grows once, reused
+  // The upload's draw order: plain triangles, then the detailed ones (gathered apart first);
+  // both grow once and are reused.
+  std::vector<uint32_t> ordered_, detailed_;
+  uint32_t plain_indices_ = 0;  // the plain triangles' indices at the front of ordered_
   float still_water_y_ = 0.0f, wave_height_ = 1.0f;
+  // The ground profile as the shader has it (set_world), to find the swash film's triangles.
+  float ground_height(float x) const;
+  std::array<float, kGroundSamples> ground_{};
+  float ground_x0_ = 0.0f, ground_per_metre_ = 0.0f;
+  float swash_x_ = 1.0e30f;  // [m] shoreward of this x the swash film may show
+  float swash_top_ = 0.0f;   // [m] the film's height above the ground where the fade ends
 };
 
 }  // namespace breakwave::engine::detail
