@@ -1,8 +1,9 @@
 // Water: Schlick-Fresnel blend of the sky's reflection and the refracted scene below,
 // the latter absorbed by the thickness of water the ray crosses (depth colour); light
 // scattered through a thin lip; a sun glint; foam (foam.glsl). Assembled after
-// version330.glsl (and water_lean.glsl for the lean path, water_plain.glsl for the
-// triangles without foam or swash film, where those terms are zero and not evaluated),
+// version330.glsl (and water_lean.glsl for the lean path; water_plain.glsl or
+// water_swash.glsl for the triangles without foam, or also without a thin film, where those
+// terms are zero and not evaluated),
 // sky_common.glsl, which declares u_sun_dir and u_sun_color, and foam.glsl. The lean path
 // reads no texture: the deep-water colour stands for what is below, and the sky is
 // evaluated per pixel (on llvmpipe cheaper than the cube-map fetch; measured 4-6 ms of
@@ -26,7 +27,7 @@ uniform vec3 u_shallow_color;      // in-scattered colour of thin water (the lit
 uniform float u_refraction_scale;  // screen-space offset per unit normal tilt per metre
 uniform float u_glint_power;
 uniform vec2 u_crest;              // (still-water y [m], 1 / wave height [1/m])
-#ifndef BREAKWAVE_PLAIN_WATER
+#ifndef BREAKWAVE_NO_SWASH
 const int kGroundSamples = 128;
 uniform float u_ground[kGroundSamples];  // ground profile height [m] at evenly spaced x
 // (x of the first sample [m], samples per metre, film height where the fade starts [m],
@@ -44,7 +45,7 @@ float linear_depth(float d) {
   return n * f / (f - d * (f - n));
 }
 
-#ifndef BREAKWAVE_PLAIN_WATER
+#ifndef BREAKWAVE_NO_SWASH
 // The ground's height under x (linear between samples, flat beyond the ends).
 float ground_height(float x) {
   float t = clamp((x - u_ground_x.x) * u_ground_x.y, 0.0, float(kGroundSamples - 1));
@@ -105,20 +106,21 @@ void main() {
   vec3 scattered = u_shallow_color * u_sun_color * thin * (0.35 + 0.65 * against_sun * against_sun);
 
   color += scattered;
-#ifdef BREAKWAVE_PLAIN_WATER
+#ifdef BREAKWAVE_NO_FOAM
   color += u_sun_color * glint * 3.0;
-  o_color = vec4(color, 1.0);
 #else
   vec2 foam = foam_cover(v_foam, v_world, n);
   color += u_sun_color * glint * 3.0 * (1.0 - foam.x);
   color = mix(color, foam.y * foam_radiance(n, u_sun_dir, u_sun_color), foam.x);
+#endif
 
+  float alpha = 1.0;
+#ifndef BREAKWAVE_NO_SWASH
   // The swash edge: as the water thins towards the ground it goes from opaque to a dark
   // veil (wet sand seen through a film) to nothing. The outlines are the tops of the
   // bake's particles, so they end a few particle sizes above the ground: the fade starts
   // above it, and its edge is a height above the ground, not the end of each line. Only
   // shoreward of u_swash_x can the film be that thin (the rest skips the lookup).
-  float alpha = 1.0;
   float film = v_world.x > u_swash_x
                    ? (v_world.y - ground_height(v_world.x) - u_ground_x.z) * u_ground_x.w
                    : 1.0;
@@ -132,6 +134,6 @@ void main() {
     alpha = 1.0;
 #endif
   }
-  o_color = vec4(color, alpha);  // the lean path blends
 #endif
+  o_color = vec4(color, alpha);  // the lean path blends (the swash triangles)
 }

@@ -22,21 +22,25 @@ constexpr float kFoamShown = 0.12f;
 }  // namespace
 
 WaterPass::~WaterPass() {
-  for (GLuint p : {water_.id, lean_.id, plain_.id, plain_lean_.id, line_program_})
-    if (p) glDeleteProgram(p);
+  for (const auto& by_kind : programs_)
+    for (const Program& p : by_kind)
+      if (p.id) glDeleteProgram(p.id);
+  if (line_program_) glDeleteProgram(line_program_);
 }
 
 Status WaterPass::create(const RendererSettings& s) {
-  // The four variants of water.frag.glsl: refracting or lean, with the foam and swash terms
-  // or plain (the triangles where both are zero).
-  for (bool lean : {false, true})
-    for (bool plain : {false, true}) {
+  // The six variants of water.frag.glsl: refracting or lean, each with the foam and swash
+  // terms (full), the swash term only, or neither (plain).
+  constexpr std::array<const char*, kKinds> kind_file{"water_plain.glsl", "water_swash.glsl",
+                                                      "none.glsl"};
+  for (int kind = 0; kind < kKinds; ++kind)
+    for (bool lean : {false, true}) {
       Result<GLuint> built = build_program(
           {"water.vert.glsl"}, {"version330.glsl", lean ? "water_lean.glsl" : "none.glsl",
-                                plain ? "water_plain.glsl" : "none.glsl", "sky_common.glsl",
+                                kind_file[static_cast<size_t>(kind)], "sky_common.glsl",
                                 "foam.glsl", "water.frag.glsl"});
       if (!built) return built.status();
-      (plain ? (lean ? plain_lean_ : plain_) : (lean ? lean_ : water_)).id = built.value();
+      program(static_cast<Kind>(kind), lean).id = built.value();
     }
   Result<GLuint> line = build_program({"water.vert.glsl"}, {"line.frag.glsl"});
   if (!line) return line.status();
@@ -45,32 +49,31 @@ Status WaterPass::create(const RendererSettings& s) {
   line_color_ = glGetUniformLocation(line_program_, "u_color");
 
   const glm::vec3 sun = glm::normalize(s.sun_direction);
-  for (Program* program :
-       {&water_, &lean_, &plain_, &plain_lean_}) {  // lean ones lack the textures (-1)
-    Program& p = *program;
-    auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
-    p.view_proj = loc("u_view_proj");
-    p.view = loc("u_view");
-    p.eye = loc("u_eye");
-    p.inv_viewport = loc("u_inv_viewport");
-    p.depth_params = loc("u_depth_params");
-    p.crest = loc("u_crest");
-    p.foam_scale = loc("u_foam_scale");
-    p.ground = loc("u_ground");  // -1 in the plain programs
-    p.ground_x = loc("u_ground_x");
-    p.swash_x = loc("u_swash_x");
-    glUseProgram(p.id);  // what is fixed at create
-    glUniform3fv(loc("u_sun_dir"), 1, glm::value_ptr(sun));
-    glUniform3fv(loc("u_sun_color"), 1, glm::value_ptr(s.sun_color));
-    glUniform3fv(loc("u_absorption"), 1, glm::value_ptr(s.water_absorption));
-    glUniform3fv(loc("u_scatter_color"), 1, glm::value_ptr(s.water_scatter_color));
-    glUniform3fv(loc("u_shallow_color"), 1, glm::value_ptr(s.water_shallow_color));
-    glUniform1f(loc("u_refraction_scale"), s.refraction_scale);
-    glUniform1f(loc("u_glint_power"), s.glint_power);
-    glUniform1i(loc("u_sky"), 0);
-    glUniform1i(loc("u_scene_color"), 1);
-    glUniform1i(loc("u_scene_depth"), 2);
-  }
+  for (auto& by_kind : programs_)
+    for (Program& p : by_kind) {  // lean ones lack the textures (-1)
+      auto loc = [&](const char* name) { return glGetUniformLocation(p.id, name); };
+      p.view_proj = loc("u_view_proj");
+      p.view = loc("u_view");
+      p.eye = loc("u_eye");
+      p.inv_viewport = loc("u_inv_viewport");
+      p.depth_params = loc("u_depth_params");
+      p.crest = loc("u_crest");
+      p.foam_scale = loc("u_foam_scale");
+      p.ground = loc("u_ground");  // -1 in the plain ones
+      p.ground_x = loc("u_ground_x");
+      p.swash_x = loc("u_swash_x");
+      glUseProgram(p.id);  // what is fixed at create
+      glUniform3fv(loc("u_sun_dir"), 1, glm::value_ptr(sun));
+      glUniform3fv(loc("u_sun_color"), 1, glm::value_ptr(s.sun_color));
+      glUniform3fv(loc("u_absorption"), 1, glm::value_ptr(s.water_absorption));
+      glUniform3fv(loc("u_scatter_color"), 1, glm::value_ptr(s.water_scatter_color));
+      glUniform3fv(loc("u_shallow_color"), 1, glm::value_ptr(s.water_shallow_color));
+      glUniform1f(loc("u_refraction_scale"), s.refraction_scale);
+      glUniform1f(loc("u_glint_power"), s.glint_power);
+      glUniform1i(loc("u_sky"), 0);
+      glUniform1i(loc("u_scene_color"), 1);
+      glUniform1i(loc("u_scene_depth"), 2);
+    }
   glUseProgram(0);
 
   // The water reads FrameGeometry's SurfaceVertex as is (28 bytes), so uploads are copies.
@@ -131,7 +134,8 @@ void WaterPass::set_world(const GroundDesc& ground) {
   ground_ = height;
   ground_x0_ = x0, ground_per_metre_ = per_metre;
   swash_top_ = (kSwashStart + kSwashFade) * wave_height_;
-  for (const Program* p : {&water_, &lean_}) {
+  for (const Program* p : {&program(Kind::swash, false), &program(Kind::swash, true),
+                           &program(Kind::full, false), &program(Kind::full, true)}) {
     glUseProgram(p->id);
     glUniform1fv(p->ground, kGroundSamples, height.data());
     glUniform4f(p->ground_x, x0, per_metre, kSwashStart * wave_height_,
@@ -161,36 +165,44 @@ void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
     };
     reverse = distance2(idx.back()) < distance2(idx.front());
   }
-  // Plain triangles first, then those a foam or swash term may touch (any vertex over the
-  // foam threshold, the interpolated foam lying between the vertices', or with a film over
-  // the ground within a margin of the fade's top), each in draw order; draw() shades the two
-  // ranges with their own programs.
+  // The triangles by what they need (draw() shades each range with its own program), each
+  // in draw order: foam where any vertex is over the foam threshold (the interpolated foam
+  // lies between the vertices'), else the swash term where any vertex's film over the
+  // ground is within a margin of the fade's top, else neither.
   const float film_margin = 0.25f * wave_height_;  // the ground bends little over a triangle
-  const auto detailed = [&](uint32_t i) {
-    if (i >= vtx.size()) return true;  // a bad index: drawn as given, with the full program
+  const auto kind_of = [&](uint32_t i) {
+    if (i >= vtx.size()) return Kind::full;  // a bad index: drawn as given, fully shaded
     const SurfaceVertex& v = vtx[i];
-    return v.foam > kFoamShown ||
-           (v.px > swash_x_ && v.py - ground_height(v.px) < swash_top_ + film_margin);
+    if (v.foam > kFoamShown) return Kind::full;
+    if (v.px > swash_x_ && v.py - ground_height(v.px) < swash_top_ + film_margin)
+      return Kind::swash;
+    return Kind::plain;
   };
-  ordered_.clear();
-  detailed_.clear();
+  for (std::vector<uint32_t>& part : parts_) part.clear();
   const size_t triangles = idx.size() / 3;
   for (size_t k = 0; k < triangles; ++k) {
     const size_t t = reverse ? triangles - 1 - k : k;  // whole triangles: the winding is kept
     const uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
-    std::vector<uint32_t>& to = detailed(a) || detailed(b) || detailed(c) ? detailed_ : ordered_;
+    const Kind kind = std::max({kind_of(a), kind_of(b), kind_of(c)});
+    std::vector<uint32_t>& to = parts_[static_cast<size_t>(kind)];
     to.insert(to.end(), {a, b, c});
   }
-  plain_indices_ = static_cast<uint32_t>(ordered_.size());
-  ordered_.insert(ordered_.end(), detailed_.begin(), detailed_.end());
-  mesh_.upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex), ordered_.data(),
-               static_cast<uint32_t>(ordered_.size()));
+  std::vector<uint32_t>& ordered = parts_[0];  // the plain part, then the others after it
+  for (int kind = 0; kind < kKinds; ++kind) {
+    part_end_[static_cast<size_t>(kind)] = static_cast<uint32_t>(ordered.size());
+    if (kind > 0) {
+      const std::vector<uint32_t>& part = parts_[static_cast<size_t>(kind)];
+      ordered.insert(ordered.end(), part.begin(), part.end());
+      part_end_[static_cast<size_t>(kind)] = static_cast<uint32_t>(ordered.size());
+    }
+  }
+  mesh_.upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex), ordered.data(),
+               static_cast<uint32_t>(ordered.size()));
 }
 
 void WaterPass::use(const FrameContext& frame, const RenderToggles& toggles,
-                    const WaterInputs& inputs, bool plain) const {
-  const Program& p =
-      plain ? (toggles.refraction ? plain_ : plain_lean_) : (toggles.refraction ? water_ : lean_);
+                    const WaterInputs& inputs, Kind kind) const {
+  const Program& p = program(kind, !toggles.refraction);
   glUseProgram(p.id);
   glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, glm::value_ptr(frame.view_proj));
   glUniformMatrix4fv(p.view, 1, GL_FALSE, glm::value_ptr(frame.view));
@@ -227,18 +239,22 @@ void WaterPass::draw(const FrameContext& frame, const RenderToggles& toggles,
     draw_lines(frame, 0.1f, 0.35f, 0.5f);
     return;
   }
-  const uint32_t all = mesh_.index_count();
-  use(frame, toggles, inputs, true);
-  mesh_.draw_range(0, plain_indices_);
-  use(frame, toggles, inputs, false);
-  // The lean path's swash edge fades out by blending (the colour buffer's alpha is kept);
-  // the refracting one mixes in its copy of the scene.
-  if (!toggles.refraction) {
-    glEnable(GL_BLEND);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+  uint32_t first = 0;
+  for (int k = 0; k < kKinds; ++k) {
+    const auto kind = static_cast<Kind>(k);
+    const uint32_t end = part_end_[static_cast<size_t>(k)];
+    if (end == first) continue;
+    use(frame, toggles, inputs, kind);
+    // The lean path's swash edge fades out by blending (the colour buffer's alpha is kept);
+    // the refracting one mixes in its copy of the scene.
+    if (kind != Kind::plain && !toggles.refraction) {
+      glEnable(GL_BLEND);
+      glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    }
+    mesh_.draw_range(first, end - first);
+    glDisable(GL_BLEND);
+    first = end;
   }
-  mesh_.draw_range(plain_indices_, all - plain_indices_);
-  glDisable(GL_BLEND);
   if (toggles.outlines) {
     glEnable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(-1.0f, -1.0f);  // lines win the depth test against their own faces

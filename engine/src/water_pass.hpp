@@ -33,15 +33,11 @@ class WaterPass {
   // The world: the still-water level and wave height [m] (the lip's crest cue, the foam's
   // size, the swash edge's fade height) and the ground profile the swash edge fades over.
   void set_world(const GroundDesc& ground);
-  // Copies the surface, nearest-first when `eye` is given (see Renderer::upload), the
-  // triangles without foam or swash film first (drawn with the plain program).
+  // Copies the surface, nearest-first when `eye` is given (see Renderer::upload), sorted by
+  // the terms each triangle's shading needs (none, the swash edge's, the foam's too).
   void upload(const FrameGeometry& geometry, const glm::vec3* eye);
   uint32_t triangles() const { return mesh_.index_count() / 3; }
 
-  // Binds the shading program (lean without refraction; `plain` without the foam and swash
-  // terms, for the triangles where they are zero) with this frame's uniforms.
-  void use(const FrameContext& frame, const RenderToggles& toggles, const WaterInputs& inputs,
-           bool plain) const;
   void draw(const FrameContext& frame, const RenderToggles& toggles,
             const WaterInputs& inputs) const;
 
@@ -51,16 +47,28 @@ class WaterPass {
     GLint view_proj = -1, view = -1, eye = -1, sun_dir = -1, inv_viewport = -1, depth_params = -1,
           crest = -1, foam_scale = -1, ground = -1, ground_x = -1, swash_x = -1;
   };
+  // Which terms a triangle's shading needs: none, the swash edge's, or also the foam's.
+  enum class Kind { plain, swash, full };
+  static constexpr int kKinds = 3;
+  Program& program(Kind kind, bool lean) {
+    return programs_[static_cast<size_t>(kind)][lean ? 1 : 0];
+  }
+  const Program& program(Kind kind, bool lean) const {
+    return programs_[static_cast<size_t>(kind)][lean ? 1 : 0];
+  }
+  // Binds the shading program for `kind` (lean without refraction) with this frame's uniforms.
+  void use(const FrameContext& frame, const RenderToggles& toggles, const WaterInputs& inputs,
+           Kind kind) const;
   void draw_lines(const FrameContext& frame, float r, float g, float b) const;
 
-  Program water_, lean_, plain_, plain_lean_;
+  std::array<std::array<Program, 2>, kKinds> programs_{};  // [kind][lean]
   GLuint line_program_ = 0;
   GLint line_view_proj_ = -1, line_color_ = -1;
   MeshBuffers mesh_;
-  // The upload's draw order: plain triangles, then the detailed ones (gathered apart first);
-  // both grow once and are reused.
-  std::vector<uint32_t> ordered_, detailed_;
-  uint32_t plain_indices_ = 0;  // the plain triangles' indices at the front of ordered_
+  // The upload's triangles by kind (the plain part then holds all of them in draw order);
+  // they grow once and are reused.
+  std::array<std::vector<uint32_t>, kKinds> parts_;
+  std::array<uint32_t, kKinds> part_end_{};  // where each kind's indices end in the upload
   float still_water_y_ = 0.0f, wave_height_ = 1.0f;
   // The ground profile as the shader has it (set_world), to find the swash film's triangles.
   float ground_height(float x) const;
