@@ -170,13 +170,16 @@ void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
   // lies between the vertices'), else the swash term where any vertex's film over the
   // ground is within a margin of the fade's top, else neither.
   const float film_margin = 0.25f * wave_height_;  // the ground bends little over a triangle
-  const auto kind_of = [&](uint32_t i) {
-    if (i >= vtx.size()) return Kind::full;  // a bad index: drawn as given, fully shaded
+  vertex_kind_.resize(vtx.size());                 // grows once, reused
+  for (size_t i = 0; i < vtx.size(); ++i) {
     const SurfaceVertex& v = vtx[i];
-    if (v.foam > kFoamShown) return Kind::full;
-    if (v.px > swash_x_ && v.py - ground_height(v.px) < swash_top_ + film_margin)
-      return Kind::swash;
-    return Kind::plain;
+    vertex_kind_[i] = v.foam > kFoamShown ? Kind::full
+                      : v.px > swash_x_ && v.py - ground_height(v.px) < swash_top_ + film_margin
+                          ? Kind::swash
+                          : Kind::plain;
+  }
+  const auto kind_of = [&](uint32_t i) {  // a bad index: drawn as given, fully shaded
+    return i < vtx.size() ? vertex_kind_[i] : Kind::full;
   };
   for (std::vector<uint32_t>& part : parts_) part.clear();
   const size_t triangles = idx.size() / 3;

@@ -69,6 +69,7 @@ class WaterPass {
   // they grow once and are reused.
   std::array<std::vector<uint32_t>, kKinds> parts_;
   std::array<uint32_t, kKinds> part_end_{};  // where each kind's indices end in the upload
+  std::vector<Kind> vertex_kind_;            // what each vertex's shading needs
   float still_water_y_ = 0.0f, wave_height_ = 1.0f;
   // The ground profile as the shader has it (set_world), to find the swash film's triangles.
   float ground_height(float x) const;
