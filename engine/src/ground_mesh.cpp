@@ -100,24 +100,4 @@ std::vector<Vec2f> continued_profile(std::span<const Vec2f> world_profile, float
   return out;
 }
 
-void build_ocean_mesh(std::span<const float> x_breaks, std::span<const float> z_breaks, float y,
-                      float inner_x, float z_min, float z_max, std::vector<SurfaceVertex>& vertices,
-                      std::vector<uint32_t>& indices) {
-  vertices.clear();
-  indices.clear();
-  const auto nx = static_cast<uint32_t>(x_breaks.size()),
-             nz = static_cast<uint32_t>(z_breaks.size());
-  for (uint32_t j = 0; j < nz; ++j)
-    for (uint32_t i = 0; i < nx; ++i)
-      vertices.push_back({x_breaks[i], y, z_breaks[j], 0.0f, 1.0f, 0.0f, 0.0f});
-  for (uint32_t j = 0; j + 1 < nz; ++j)
-    for (uint32_t i = 0; i + 1 < nx; ++i) {
-      const float x_mid = 0.5f * (x_breaks[i] + x_breaks[i + 1]),
-                  z_mid = 0.5f * (z_breaks[j] + z_breaks[j + 1]);
-      if (x_mid >= inner_x && z_mid > z_min && z_mid < z_max) continue;  // under the wave
-      const uint32_t a = j * nx + i, b = a + 1, c = a + nx, d = c + 1;
-      for (uint32_t v : {a, c, b, b, c, d}) indices.push_back(v);
-    }
-}
-
 }  // namespace breakwave::engine::detail

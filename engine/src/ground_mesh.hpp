@@ -1,5 +1,5 @@
 // The ground or wharf mesh: a 2D profile extruded along z; and the world around the wave
-// (the ground continued beyond the slab, the ocean at still water).
+// (the ground continued beyond the slab).
 #pragma once
 
 #include <cstdint>
@@ -7,7 +7,6 @@
 #include <vector>
 
 #include "breakwave/asset.hpp"
-#include "breakwave/frame_geometry.hpp"
 
 namespace breakwave::engine::detail {
 
@@ -43,12 +42,5 @@ std::vector<Vec2f> shore_profile(std::span<const Vec2f> world_profile, float kee
 // The profile (already in world units) continued flat beyond its first point by `reach`
 // (offshore) and beyond its last (inland), in widening steps.
 std::vector<Vec2f> continued_profile(std::span<const Vec2f> world_profile, float step, float reach);
-
-// The ocean: a flat sheet at height y (normal up, no foam) over the grid of x and z
-// breaks, without the cells that lie in the wave's footprint x >= inner_x, z in
-// [z_min, z_max] (the wave's own surface covers those).
-void build_ocean_mesh(std::span<const float> x_breaks, std::span<const float> z_breaks, float y,
-                      float inner_x, float z_min, float z_max, std::vector<SurfaceVertex>& vertices,
-                      std::vector<uint32_t>& indices);
 
 }  // namespace breakwave::engine::detail

@@ -56,32 +56,6 @@ TEST(WorldMesh, WideningBreaksReachOutAndKeepTheSlab) {
   EXPECT_NE(std::find(b.begin(), b.end(), 3.0f), b.end());  // first step outside: 1
 }
 
-TEST(WorldMesh, OceanLeavesTheWaveFootprintOpen) {
-  const std::vector<float> x = widening_breaks(1.0f, 3.0f, 1.0f, 50.0f, 2);
-  const std::vector<float> z = widening_breaks(0.0f, 2.0f, 1.0f, 50.0f, 2);
-  std::vector<SurfaceVertex> v;
-  std::vector<uint32_t> idx;
-  build_ocean_mesh(x, z, 0.3f, 1.0f, 0.0f, 2.0f, v, idx);
-  ASSERT_FALSE(idx.empty());
-  for (size_t t = 0; t < idx.size(); t += 3) {
-    glm::vec3 c(0.0f);
-    for (size_t k = 0; k < 3; ++k)
-      c += glm::vec3(v[idx[t + k]].px, v[idx[t + k]].py, v[idx[t + k]].pz) / 3.0f;
-    EXPECT_FALSE(c.x > 1.0f && c.z > 0.0f && c.z < 2.0f)
-        << "an ocean triangle under the wave at " << c.x << ", " << c.z;
-    EXPECT_FLOAT_EQ(c.y, 0.3f);
-  }
-  // Offshore of the wave and beside it the sheet is there.
-  size_t offshore = 0, beside = 0;
-  for (size_t t = 0; t < idx.size(); t += 3) {
-    const SurfaceVertex& a = v[idx[t]];
-    offshore += a.px < 1.0f && a.pz >= 0.0f && a.pz <= 2.0f ? 1 : 0;
-    beside += a.px > 1.0f && a.pz > 2.0f ? 1 : 0;
-  }
-  EXPECT_GT(offshore, 0u);
-  EXPECT_GT(beside, 0u);
-}
-
 TEST(WorldMesh, ContinuedProfileExtendsBothEndsFlat) {
   const std::vector<Vec2f> p = {{0, -1}, {2, -1}, {3, 0.5f}};
   const std::vector<Vec2f> c = continued_profile(p, 1.0f, 100.0f);
