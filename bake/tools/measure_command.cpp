@@ -12,10 +12,12 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <span>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "asset_file_io.hpp"  // the runtime's write_file_atomic (runtime/src, not installed)
 #include "bake_setup.hpp"
 #include "breakwave/bake/bake_job.hpp"
 #include "breakwave/bake/output/printable.hpp"
@@ -142,15 +144,10 @@ int run_measure_command(const MeasureOptions& o) {
        "\"lip\", \"shore_x\", "
        "\"shore_y\", \"crest_x\", \"crest_y\"],\n  \"frames\": ["
     << frames.str() << "\n  ]\n}\n";
-  // Temp file + rename: an interrupted run never leaves half a file.
-  const std::string tmp = o.json + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
-    f << j.str();
-    if (!f.flush()) return fail("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), o.json.c_str()) != 0)
-    return fail("cannot rename " + tmp + " to " + o.json);
+  // The runtime's atomic writer, as for assets: an interrupted run never leaves half a file.
+  const std::string text = j.str();
+  if (Status s = asset_format::write_file_atomic(o.json, std::as_bytes(std::span(text))); !s.ok())
+    return fail(s.message());
   std::printf(
       "%s (%s, l0 = %.4g m): %zu particles, %lld steps, %.1f s (simulation %.1f s), peak %.0f MiB, "
       "load %s -> %s; "
