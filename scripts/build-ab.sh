@@ -11,8 +11,10 @@
 # Both sides run tests/runtime/bench_build.cpp of this tree, compiled the same way against each
 # side's runtime library: 256 lines, full quality (the default settings), the same 480 frames
 # after a warm-up, thread-CPU medians per frame. The sides alternate, ROUNDS (5) times each, on
-# ASSET (out/beach.bwave) and on the synthetic asset each revision makes in process. Prints
-# every run, then per asset each side's median build and spray [ms] and the ratio new / old.
+# ASSET (out/beach.bwave), on ASSET with this tree's lines along a curved coast (bench_build's
+# `coast`; the old side builds the straight flume, as issue 13's 10 % bar compares), and on the
+# synthetic asset each revision makes in process. Prints every run, then per case each side's
+# median build and spray [ms] and the ratio new / old.
 # This tree's runtime is built in $BUILD (build: configure it first, as the README says).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -51,11 +53,12 @@ done
 
 echo "old $old_rev ($(git -C "$old_dir" log -1 --format=%h)) vs new $(git log -1 --format=%h)$(git diff --quiet HEAD -- runtime || echo '+changes'), $rounds rounds"
 for r in $(seq "$rounds"); do
-  for what in asset synthetic; do
+  for what in asset coast synthetic; do
     for side in old new; do
       file=$([ "$what" = synthetic ] && echo synthetic || { [ "$side" = old ] && echo "$old_asset" || echo "$asset"; })
+      place=$([ "$what" = coast ] && [ "$side" = new ] && echo coast || echo straight)
       load=$(cut -d' ' -f1 /proc/loadavg)
-      line=$("$out/bench_build_$side" "$file")
+      line=$("$out/bench_build_$side" "$file" 480 256 "$place")
       echo "$line" >>"$out/$what.$side"
       echo "round $r | $what | $side | load $load | $line"
     done
@@ -64,8 +67,8 @@ done
 
 median() { sort -n | awk '{v[NR] = $1} END {print v[int((NR + 1) / 2)]}'; }
 field() { awk -v k="$1" '{for (i = 1; i < NF; ++i) if ($i == k) print $(i + 1)}' "$2"; }
-for what in asset synthetic; do
-  name=$([ "$what" = synthetic ] && echo synthetic || echo "$asset")
+for what in asset coast synthetic; do
+  name=$(case $what in synthetic) echo synthetic ;; coast) echo "$asset on a curved coast (old: straight)" ;; *) echo "$asset" ;; esac)
   for key in build spray; do
     o=$(field "$key" "$out/$what.old" | median) n=$(field "$key" "$out/$what.new" | median)
     echo "$name: $key median old $o ms, new $n ms, new / old $(awk -v a="$n" -v b="$o" 'BEGIN {printf "%.3f", a / b}')"

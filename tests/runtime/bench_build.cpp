@@ -2,7 +2,7 @@
 // compares between two revisions. Only public API that the runtime has had since asset format
 // 2.0 (b314e30), so the same file compiles against an older runtime.
 //
-//   bench_build ASSET|synthetic [FRAMES] [LINES]
+//   bench_build ASSET|synthetic [FRAMES] [LINES] [straight|coast]
 //
 // Builds LINES lines (256) at full quality (the default settings) with the camera of
 // bench_runtime, after a 240-frame warm-up, for FRAMES frames (480) of 1/60 s, each through
@@ -10,6 +10,9 @@
 // frames are the same whatever the speed (unlike a benchmark that runs for a time), so two
 // revisions build the same surfaces and sprites. Prints the median over frames of the whole
 // build (begin_build .. end_build) and of each phase, in ms, and the mean sprite count.
+// `coast` (a runtime with placement.hpp only) places the lines along a 12 m bay that starts at
+// the flume's origin heading along +z, the curve of bench_runtime's BM_Frame_Placement, so
+// the camera sees the same wave as on the straight flume.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -19,6 +22,12 @@
 #include <vector>
 
 #include "breakwave/wave_instance.hpp"
+#if __has_include("breakwave/placement.hpp")
+#include <cmath>
+
+#include "breakwave/placement.hpp"
+#define BENCH_BUILD_HAS_PLACEMENT 1
+#endif
 #include "synthetic_asset.hpp"
 
 namespace {
@@ -63,6 +72,27 @@ int main(int argc, char** argv) {
     return 1;
   }
   WaveInstancePtr w = std::move(created).value();
+  const std::string place = argc > 4 ? argv[4] : "straight";
+  if (place != "straight" && place != "coast") {
+    std::fprintf(stderr, "bench_build: placement must be straight or coast, not %s\n", argv[4]);
+    return 2;
+  }
+  if (place == "coast") {
+#ifdef BENCH_BUILD_HAS_PLACEMENT
+    WavePlacement p;
+    for (int i = 0; i <= 12; ++i) {
+      const float a = 6.0f / 12.0f * float(i) / 12;
+      p.coast.push_back({12.0f - 12.0f * std::cos(a), 12.0f * std::sin(a)});
+    }
+    if (Status st = w->set_placement(p); !st.ok()) {
+      std::fprintf(stderr, "%s\n", st.message().c_str());
+      return 1;
+    }
+#else
+    std::fprintf(stderr, "bench_build: this runtime has no placement\n");
+    return 2;
+#endif
+  }
   FrameGeometry g;
   View view;
   view.eye = {3.0f, 1.5f, -1.0f};
