@@ -14,7 +14,7 @@
 # ASSET (out/beach.bwave), on ASSET with this tree's lines along a curved coast (bench_build's
 # `coast`; the old side builds the straight flume, as issue 13's 10 % bar compares), and on the
 # synthetic asset each revision makes in process. Prints every run, then per case each side's
-# median build and spray [ms] and the ratio new / old.
+# median build and spray [ms], the ratio new / old, and whether both built the same output.
 # This tree's runtime is built in $BUILD (build: configure it first, as the README says).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -73,4 +73,7 @@ for what in asset coast synthetic; do
     o=$(field "$key" "$out/$what.old" | median) n=$(field "$key" "$out/$what.new" | median)
     echo "$name: $key median old $o ms, new $n ms, new / old $(awk -v a="$n" -v b="$o" 'BEGIN {printf "%.3f", a / b}')"
   done
+  [ "$what" = coast ] && continue  # the sides build different surfaces there
+  same=$([ "$(field digest "$out/$what.old" | sort -u)" = "$(field digest "$out/$what.new" | sort -u)" ] && echo "the same" || echo "different")
+  echo "$name: $same output (digest of every frame's vertices, indices and sprites)"
 done

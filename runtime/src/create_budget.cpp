@@ -44,10 +44,14 @@ CreateCost estimate_create_cost(const Asset& asset, const WaveSettings& s) {
       add(mul(add(add(32 + 160, mul(24, n)), mul(sizeof(SurfaceVertex) + 24, n)), V), mul(48, M)),
       mul(64, n));
   // The spray's sources of every stored frame (grown by push_back: under 4 x), per-line
-  // thresholds and the frame index; no per-line emitter state (the spray is stateless).
-  c.spray_bytes =
-      add(add(mul(4 * sizeof(SpraySystem::Source), asset.total_splash_particles()), mul(4, n)),
-          mul(4, F + 1));
+  // thresholds, records of passings and hashes, the frame index and the flights of the window;
+  // no per-line emitter state (the spray is stateless).
+  const uint64_t window =
+      spray_window_ticks(s.spray, std::sqrt(double(s.world_scale)), 1.0 / s.tick_hz);
+  c.spray_bytes = add(add(add(mul(4 * sizeof(SpraySystem::Source), asset.total_splash_particles()),
+                              mul(4 + spray_record_bytes(window), n)),
+                          mul(4, F + 1)),
+                      mul(4 * 5, window));  // a flight: 5 floats a tick of the window
   // The fBm table (4 B an entry while the sampler is made) and the sampler's integer cumulative
   // sums (8 B an entry), the synthesis scratch, per-line cursors.
   c.noise_bytes = add(add(mul(12, mul(K, L + 1)), mul(272, L)), mul(36, n));

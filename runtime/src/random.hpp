@@ -12,12 +12,17 @@ inline uint64_t mix64(uint64_t z) {
   return z ^ (z >> 31);
 }
 
+// hash64 in two halves, for many hashes that share (a, b): the prefix once, then the rest.
+inline uint64_t hash64_prefix(uint64_t a, uint64_t b) {
+  return mix64(mix64(a + 0x9e3779b97f4a7c15ull) ^ (b + 0x632be59bd9b4e019ull));
+}
+inline uint64_t hash64_rest(uint64_t prefix, uint64_t c, uint64_t d) {
+  return mix64(mix64(prefix ^ (c + 0x85ebca6b0e2a9c1dull)) ^ (d + 0xc2b2ae3d27d4eb4full));
+}
+
 // A stateless hash of up to four values, for per-line / per-particle random decisions.
 inline uint64_t hash64(uint64_t a, uint64_t b = 0, uint64_t c = 0, uint64_t d = 0) {
-  uint64_t h = mix64(a + 0x9e3779b97f4a7c15ull);
-  h = mix64(h ^ (b + 0x632be59bd9b4e019ull));
-  h = mix64(h ^ (c + 0x85ebca6b0e2a9c1dull));
-  return mix64(h ^ (d + 0xc2b2ae3d27d4eb4full));
+  return hash64_rest(hash64_prefix(a, b), c, d);
 }
 
 // Uniform in [0, 1) with 53 random bits.

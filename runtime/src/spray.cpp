@@ -37,18 +37,6 @@ Uniform3 uniform3(uint64_t h) {
           float(uint32_t(h >> 1) & 0x1fffffu) * kUnit};
 }
 
-// Ballistic flight with linear drag c, v' = -g - c v, after `age` seconds, for every sprite
-// born at the same tick: the velocity decays by `decay`, a start velocity v carries it
-// v * reach, gravity pulls it y_fall down and vy_drop off its vertical speed.
-struct Flight {
-  float decay, reach, y_fall, vy_drop;
-};
-Flight flight(float age, float c) {
-  if (!(c > 1e-4f)) return {1, age, 0.5f * kGravity * age * age, kGravity * age};
-  const float decay = std::exp(-c * age), reach = (1 - decay) / c;
-  return {decay, reach, kGravity * (age - reach) / c, kGravity / c * (1 - decay)};
-}
-
 // The latest age [s] at which h(a) = v reach(a) - y_fall(a) + h0 (the flight's height above
 // a level, in double) is still >= 0, within [0, limit]; -1 when it never is. h is concave, or
 // decreasing throughout, so {h >= 0} is an interval and its end lies past the apex.
@@ -80,6 +68,12 @@ struct Sprite {
 };
 
 }  // namespace
+
+SpraySystem::Flight SpraySystem::flight(float age, float c) {
+  if (!(c > 1e-4f)) return {age, 1, age, 0.5f * kGravity * age * age, kGravity * age};
+  const float decay = std::exp(-c * age), reach = (1 - decay) / c;
+  return {age, decay, reach, kGravity * (age - reach) / c, kGravity / c * (1 - decay)};
+}
 
 Status validate_spray_settings(const SpraySettings& s) {
   const auto bad = [](std::string m) { return Status(StatusCode::invalid_argument, std::move(m)); };
@@ -127,6 +121,10 @@ float sprite_max_age(const SpraySettings& s, float y, float vy, float still_wate
   return float(std::min(limit, last * 1.01 + 2e-3));
 }
 
+uint32_t spray_window_ticks(const SpraySettings& s, double time_scale, double tick_seconds) {
+  return uint32_t(std::ceil(double(s.lifespan_max) * time_scale / tick_seconds));
+}
+
 Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Asset& asset,
                                         uint32_t lines, uint64_t seed, const Placement& placement) {
   if (Status st = validate_spray_settings(settings); !st.ok()) return st;
@@ -136,10 +134,11 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Ass
     s.placement_ = placement;
     s.seed_ = seed;
     s.floor_y_ = float(asset.metadata().still_water_level);
-    s.history_ticks_ = uint32_t(
-        std::ceil(double(settings.lifespan_max) * placement.time_scale / placement.tick_seconds));
+    s.history_ticks_ = spray_window_ticks(settings, placement.time_scale, placement.tick_seconds);
     s.thresholds_.resize(lines);
+    s.line_hash_.resize(lines);
     for (uint32_t k = 0; k < lines; ++k) {
+      s.line_hash_[k] = detail::hash64_prefix(seed, k);
       const double u = detail::unit_double(detail::hash64(seed, k, 0x7468726573ull));  // "thres"
       s.thresholds_[k] =
           float(settings.threshold_min + u * (settings.threshold_max - settings.threshold_min));
@@ -187,6 +186,20 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Ass
     const double ticks_per_second = placement.time_scale / placement.tick_seconds;
     s.history_ticks_ =
         std::min(s.history_ticks_, uint32_t(std::ceil(double(oldest) * ticks_per_second)) + 1);
+    const double asset_per_tick = placement.tick_seconds / placement.time_scale;
+    s.flights_.reserve(s.sources_.empty() ? 0 : s.history_ticks_);
+    for (uint32_t i = 0; i < s.history_ticks_ && !s.sources_.empty(); ++i)
+      s.flights_.push_back(flight(float(double(i) * asset_per_tick), settings.drag));
+    if (!s.sources_.empty()) {
+      if (F >= (size_t(1) << 28))
+        return Status(StatusCode::invalid_argument,
+                      "spray: the asset has too many stored frames (at most 2^28)");
+      s.passings_.resize(size_t(lines) * s.history_ticks_);
+      s.head_tick_.resize(lines);
+      s.head_frame_.resize(lines);
+      s.head_slot_.resize(lines);
+      s.recorded_.assign(lines, 0);
+    }
     return s;
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "out of memory creating spray sources");
@@ -220,37 +233,62 @@ bool SprayBudget::emits(uint32_t line) const {
   return u - std::floor(u) < share;
 }
 
+static_assert(kMaxBirthFramesPerTick < 16, "a passing keeps the frame count in 4 bits");
+
+void SpraySystem::record(const LineSampler& sampler, uint32_t line, uint64_t tick) {
+  const uint32_t H = history_ticks_, F = sampler.settings().frames;
+  const uint64_t start = tick > H ? tick - H : 0;
+  uint32_t* ring = passings_.data() + size_t(line) * H;
+  // A record that ends after `tick` or before the window's start is of no use: walk afresh.
+  uint64_t at = head_tick_[line];
+  const bool fresh = !recorded_[line] || at > tick || at < start;
+  if (fresh) at = start;
+  uint32_t from = head_frame_[line], slot = fresh ? uint32_t(at % H) : head_slot_[line];
+  const auto note = [&](uint32_t to) {  // the tick after `from`'s passes the frames up to `to`
+    const uint32_t gap = to >= from ? to - from : to + F - from;  // 0: no frame passed
+    const uint32_t passed = std::min(gap, kMaxBirthFramesPerTick);
+    if (++slot == H) slot = 0;
+    ring[slot] = passed > empty_run_[to] ? to << 4 | passed : 0;  // not only frames without sources
+    from = to;
+  };
+  if (!fresh && tick == at + 1 && tick == sampler.tick()) {
+    note(sampler.frame(line));  // a line built every tick: the sampler has its frame already
+  } else {
+    LineSampler::Cursor cur = sampler.cursor(line, at);
+    from = cur.frame();
+    while (cur.tick() < tick) {
+      cur.next();
+      note(cur.frame());
+    }
+  }
+  head_tick_[line] = tick;
+  head_frame_[line] = from;
+  head_slot_[line] = slot;
+  recorded_[line] = 1;
+}
+
 template <class Visit>
 void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uint64_t tick,
-                                  float across, Visit&& visit) const {
+                                  float across, Visit&& visit) {
   if (!settings_.enabled || tick == 0 || sources_.empty()) return;
   const SpraySettings& st = settings_;
   const float threshold = thresholds_[line];
-  const uint32_t F = sampler.settings().frames;
-  const double asset_per_tick = placement_.tick_seconds / placement_.time_scale;
+  const uint32_t F = sampler.settings().frames, H = history_ticks_;
   const float spacing = placement_.line_spacing * across;
-  const uint64_t start = tick > history_ticks_ ? tick - history_ticks_ : 0;
-  LineSampler::Cursor cur = sampler.cursor(line, start);
-  // A line that passes no stored frame with sources in the window shows nothing: known from its
-  // first and last frame when the window cannot go round the loop (noise <= 1 + amplitude).
-  const LineSamplerSettings& ls = sampler.settings();
-  if (double(tick - start) * ls.ds * (1.0 + double(ls.noise.amplitude)) + 2 < double(F)) {
-    const uint32_t last =
-        tick == sampler.tick() ? sampler.frame(line) : sampler.frame_at(line, tick);
-    if (sources_after(cur.frame(), last) == 0) return;
-  }
+  const uint64_t start = tick > H ? tick - H : 0;
+  record(sampler, line, tick);
   // The births of one tick: sources in the `passed` stored frames up to `to`.
   const auto births = [&](uint64_t born, uint32_t to, uint32_t passed) {
-    const float age = float(double(tick - born) * asset_per_tick);  // [s] asset time
-    bool flying = false;
-    Flight fl{};  // the same flight for every sprite born now, computed once it is needed
+    const Flight& fl = flights_[tick - born];  // the same for every sprite born then
+    const float age = fl.age;
     for (uint32_t back = passed; back-- > 0;) {
       const uint32_t f = to >= back ? to - back : to + F - back;
       for (const Source& src : sources(f)) {
         if (age > src.max_age) continue;  // every sprite of it is back in the water
         if (!(src.density_ratio < threshold) || src.previous_density_ratio < threshold) continue;
-        if (!flying) fl = flight(age, st.drag), flying = true;
-        const uint64_t event = detail::hash64(seed_, line, uint64_t(f) << 32 | src.id, born);
+        // hash64(seed, line, f << 32 | id, born), the line's half hashed once at create
+        const uint64_t event =
+            detail::hash64_rest(line_hash_[line], uint64_t(f) << 32 | src.id, born);
         for (uint32_t m = 0; m < src.sprites; ++m) {
           const uint64_t h1 = detail::mix64(event + (m + 1) * 0x9e3779b97f4a7c15ull);
           const Uniform3 life = uniform3(h1);
@@ -280,34 +318,34 @@ void SpraySystem::for_each_sprite(const LineSampler& sampler, uint32_t line, uin
     }
     return true;
   };
-  // The walk notes the ticks that pass stored frames with sources without a branch on it (which
-  // ticks do is as good as random), then replays their births in order: each tick's births
-  // come from the stored frames it passed (the last few when a line races).
+  // Each tick's births, oldest first: sources in the stored frames it passed (the last few when
+  // a line races). The ticks with births are picked out of the record without a branch on it
+  // (which ticks have them is as good as random), then their births replayed in order.
+  const uint32_t* ring = passings_.data() + size_t(line) * H;
+  const uint32_t back = uint32_t(tick - start), last = head_slot_[line];  // back <= H
+  uint32_t slot = last >= back ? last - back : last + H - back;           // start's slot
   struct Passing {
     uint64_t born;
-    uint32_t to, passed;
+    uint32_t p;
   };
   constexpr uint32_t kBatch = 32;
   Passing found[kBatch];
   uint32_t n = 0;
-  while (cur.tick() < tick) {
-    const uint32_t from = cur.frame();
-    cur.next();
-    const uint32_t to = cur.frame();
-    const uint32_t gap = to >= from ? to - from : to + F - from;  // 0: no frame passed
-    found[n] = {cur.tick(), to, std::min(gap, kMaxBirthFramesPerTick)};
-    n += found[n].passed > empty_run_[to];  // not only frames without sources
+  for (uint64_t born = start + 1; born <= tick; ++born) {
+    if (++slot == H) slot = 0;
+    found[n] = {born, ring[slot]};
+    n += found[n].p != 0;
     if (n == kBatch) {
       for (uint32_t i = 0; i < n; ++i)
-        if (!births(found[i].born, found[i].to, found[i].passed)) return;
+        if (!births(found[i].born, found[i].p >> 4, found[i].p & 15)) return;
       n = 0;
     }
   }
   for (uint32_t i = 0; i < n; ++i)
-    if (!births(found[i].born, found[i].to, found[i].passed)) return;
+    if (!births(found[i].born, found[i].p >> 4, found[i].p & 15)) return;
 }
 
-uint32_t SpraySystem::count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const {
+uint32_t SpraySystem::count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) {
   uint32_t n = 0;
   for_each_sprite(sampler, line, tick, 1.0f, [&n](const Sprite&) {
     ++n;
@@ -317,8 +355,7 @@ uint32_t SpraySystem::count_line(const LineSampler& sampler, uint32_t line, uint
 }
 
 uint32_t SpraySystem::emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z,
-                                float scale, float across, SpraySprite* out,
-                                uint32_t capacity) const {
+                                float scale, float across, SpraySprite* out, uint32_t capacity) {
   const float size = settings_.size * scale;
   const float vscale = float(scale / placement_.time_scale);  // Froude: v x sqrt(lambda)
   const auto& c = settings_.spray_colour;

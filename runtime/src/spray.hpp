@@ -13,12 +13,15 @@
 // leave no rows) and velocity kick (in x, y and z), hashed from (seed, line, particle, tick).
 // Flight: from then on a sprite flies alone, ballistic from the source's velocity with linear
 // drag, until its lifespan ends or it falls back below the still water (and its birth height).
-// A build walks each built line's last history_ticks() ticks (the longest lifespan, or less
-// when every source's sprites are back in the water sooner) with the sampler's O(1) cursor, so
-// the cost is bounded by settings, not by how long the wave has run. The walk visits only the
-// ticks that pass a stored frame with sources (a prefix count per tick) and the sources still
-// young enough to have a sprite in the air (Source::max_age), so what it skips is exactly what
-// would have given no sprite.
+// A build looks back over each built line's last history_ticks() ticks (the longest lifespan,
+// or less when every source's sprites are back in the water sooner), so the cost is bounded by
+// settings, not by how long the wave has run. Each line keeps a record of the ticks in that
+// window that passed stored frames with sources, stepped by the sampler's O(1) cursor only over
+// the ticks since the line's last build (walked afresh when the record does not reach: a first
+// build, a seek, a line not built for a window). The record is a function of (line, tick), so
+// the spray stays independent of build history. The births visit only the sources still young
+// enough to have a sprite in the air (Source::max_age), so what they skip would have given no
+// sprite.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +43,13 @@ uint32_t spray_sprites_for_speed(const SpraySettings& s, float speed);
 // [s] asset time: past this age every sprite of a source at height y [m] moving up at vy
 // [m/s] is back in the water (below its start and still_water), or dead by its lifespan.
 float sprite_max_age(const SpraySettings& s, float y, float vy, float still_water);
+
+// The longest window a build looks back [ticks]: the longest lifespan at this pace (time_scale
+// playback seconds per asset second, tick_seconds per tick). history_ticks() is at most this.
+uint32_t spray_window_ticks(const SpraySettings& s, double time_scale, double tick_seconds);
+// Bytes a line's record of passings and its hash take (SpraySystem: 4 a tick of the window, the
+// head's tick, frame and slot, a flag, the line's hash), at most.
+constexpr uint64_t spray_record_bytes(uint64_t window_ticks) { return 4 * window_ticks + 25; }
 
 // The most stored frames a line may pass in one tick that still give births (a faster line
 // skips the births of the rest: it shows them too briefly to matter).
@@ -103,12 +113,13 @@ class SpraySystem {
   // the longest lifespan).
   uint32_t history_ticks() const { return history_ticks_; }
   // The sprites line k shows at `tick` (what emit_line writes without a capacity).
-  uint32_t count_line(const LineSampler& sampler, uint32_t line, uint64_t tick) const;
+  uint32_t count_line(const LineSampler& sampler, uint32_t line, uint64_t tick);
   // Writes line k's sprites at `tick`, oldest birth first, world units: lengths x scale, z from
   // the line's place `z`, starting anywhere over `across` line spacings. Stops at `capacity`
-  // (the walk too, so a small capacity costs little); returns how many it wrote.
+  // (the births too, so a small capacity costs little); returns how many it wrote. Brings line
+  // k's record up to `tick`: calls for different lines may run on different threads.
   uint32_t emit_line(const LineSampler& sampler, uint32_t line, uint64_t tick, float z, float scale,
-                     float across, SpraySprite* out, uint32_t capacity) const;
+                     float across, SpraySprite* out, uint32_t capacity);
   const SpraySettings& settings() const { return settings_; }
 
  private:
@@ -116,25 +127,37 @@ class SpraySystem {
   // visit returns false.
   template <class Visit>
   void for_each_sprite(const LineSampler& sampler, uint32_t line, uint64_t tick, float across,
-                       Visit&& visit) const;
+                       Visit&& visit);
+  // Brings line k's record of passings up to `tick` (see the top of this file).
+  void record(const LineSampler& sampler, uint32_t line, uint64_t tick);
 
-  // Sources in the stored frames after `from` up to `to` (forward, round the loop; none when
-  // from == to).
-  uint32_t sources_after(uint32_t from, uint32_t to) const {
-    const uint32_t F = uint32_t(first_.size()) - 1;
-    return from <= to ? first_[to + 1] - first_[from + 1]
-                      : first_[F] - first_[from + 1] + first_[to + 1];
-  }
+  // Ballistic flight with linear drag c, v' = -g - c v, after `age` seconds [asset time], for
+  // every sprite born at the same tick: the velocity decays by `decay`, a start velocity v
+  // carries it v x reach, gravity pulls it y_fall down and vy_drop off its vertical speed.
+  struct Flight {
+    float age, decay, reach, y_fall, vy_drop;
+  };
+  static Flight flight(float age, float drag);
 
   SpraySettings settings_;
   Placement placement_;
   uint64_t seed_ = 0;
   float floor_y_ = 0;  // still-water level [m] asset units
   uint32_t history_ticks_ = 0;
-  std::vector<float> thresholds_;   // per line
-  std::vector<Source> sources_;     // all frames, back to back
-  std::vector<uint32_t> first_;     // frame f: sources_[first_[f] .. first_[f + 1])
+  std::vector<float> thresholds_;    // per line
+  std::vector<uint64_t> line_hash_;  // per line: detail::hash64_prefix(seed, line)
+  std::vector<Source> sources_;      // all frames, back to back
+  std::vector<uint32_t> first_;      // frame f: sources_[first_[f] .. first_[f + 1])
+  std::vector<Flight> flights_;      // at ages 0 .. history_ticks_ - 1 ticks
   std::vector<uint8_t> empty_run_;  // frames f, f - 1, ... without sources (round the loop, <= 255)
+  // Each line's record: tick i of line k at passings_[k x history_ticks_ + i mod history_ticks_],
+  // (the last stored frame it passed << 4 | how many, up to kMaxBirthFramesPerTick) when that
+  // gives births, else 0, for the ticks after the window's start up to head_tick_[k], when the
+  // line was at stored frame head_frame_[k] (in slot head_slot_[k]: no division a build).
+  std::vector<uint32_t> passings_;
+  std::vector<uint64_t> head_tick_;
+  std::vector<uint32_t> head_frame_, head_slot_;
+  std::vector<uint8_t> recorded_;  // per line: whether its head and passings are set
 };
 
 }  // namespace breakwave

@@ -9,7 +9,9 @@
 // the job interface on this thread, timed in thread-CPU time (fair on a shared machine). The
 // frames are the same whatever the speed (unlike a benchmark that runs for a time), so two
 // revisions build the same surfaces and sprites. Prints the median over frames of the whole
-// build (begin_build .. end_build) and of each phase, in ms, and the mean sprite count.
+// build (begin_build .. end_build) and of each phase, in ms, the mean sprite count, and a digest
+// of every timed frame's vertices, indices and sprites (FNV-1a over their bytes): two runtimes
+// that build the same output print the same digest.
 // `coast` (a runtime with placement.hpp only) places the lines along a 12 m bay that starts at
 // the flume's origin heading along +z, the curve of bench_runtime's BM_Frame_Placement, so
 // the camera sees the same wave as on the straight flume.
@@ -36,6 +38,13 @@ double thread_ms() {
   timespec t{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
+// FNV-1a, 64 bits, over n bytes.
+uint64_t fnv1a(uint64_t h, const void* data, size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  return h;
 }
 
 double median(std::vector<double> v) {
@@ -103,6 +112,7 @@ int main(int argc, char** argv) {
   BuildWorker worker = w->make_worker();
   std::vector<double> build, phase[4];
   double sprites = 0;
+  uint64_t digest = 0xcbf29ce484222325ull;
   for (int i = 0; i < frames; ++i) {
     w->advance(1.0 / 60);
     double ms[4] = {};
@@ -126,9 +136,13 @@ int main(int argc, char** argv) {
     build.push_back(thread_ms() - t_begin);
     for (int p = 0; p < 4; ++p) phase[p].push_back(ms[p]);
     sprites += double(g.sprites.size());
+    digest = fnv1a(digest, g.vertices.data(), g.vertices.size() * sizeof(g.vertices[0]));
+    digest = fnv1a(digest, g.indices.data(), g.indices.size() * sizeof(g.indices[0]));
+    digest = fnv1a(digest, g.sprites.data(), g.sprites.size() * sizeof(g.sprites[0]));
   }
-  std::printf("build %.4f tiling %.4f smoothing %.4f normals %.4f spray %.4f sprites %.0f\n",
-              median(build), median(phase[0]), median(phase[1]), median(phase[2]), median(phase[3]),
-              sprites / std::max(1, frames));
+  std::printf(
+      "build %.4f tiling %.4f smoothing %.4f normals %.4f spray %.4f sprites %.0f digest %016llx\n",
+      median(build), median(phase[0]), median(phase[1]), median(phase[2]), median(phase[3]),
+      sprites / std::max(1, frames), static_cast<unsigned long long>(digest));
   return 0;
 }

@@ -159,10 +159,13 @@ TEST(CreateCost, HugeCountsAreRefusedNamingTheLimit) {
   // and create pays it; with the limit below the estimate it is refused before allocating.
   s.lines = 4;
   // The estimate counts the spray's sources of every stored frame (under 4 x their size as
-  // push_back grows them), a threshold per line and the frame index.
+  // push_back grows them), a threshold and a record per line, the frame index and the flights.
   const CreateCost c = estimate_create_cost(*a, s);
-  EXPECT_EQ(c.spray_bytes, 4 * sizeof(SpraySystem::Source) * a->total_splash_particles() + 4 * 4 +
-                               4 * (a->frame_count() + 1));
+  const uint64_t window =
+      spray_window_ticks(s.spray, std::sqrt(double(s.world_scale)), 1 / s.tick_hz);
+  EXPECT_EQ(c.spray_bytes, 4 * sizeof(SpraySystem::Source) * a->total_splash_particles() +
+                               4 * (4 + spray_record_bytes(window)) + 4 * (a->frame_count() + 1) +
+                               20 * window);
   EXPECT_LT(c.bytes, s.limits.max_create_bytes);
   s.limits.max_create_bytes = c.bytes - 1;
   r = WaveInstance::create(a, s);

@@ -61,7 +61,7 @@ Rig make_rig(const Asset& asset, const SpraySettings& s, uint32_t lines = 16) {
   return {std::move(sampler).value(), std::move(spray).value()};
 }
 
-std::vector<SpraySprite> sprites(const Rig& r, uint32_t line, uint64_t tick) {
+std::vector<SpraySprite> sprites(Rig& r, uint32_t line, uint64_t tick) {
   std::vector<SpraySprite> out(r.spray.count_line(r.sampler, line, tick));
   r.spray.emit_line(r.sampler, line, tick, 0.0f, 1.0f, 1.0f, out.data(), uint32_t(out.size()));
   return out;
@@ -88,7 +88,7 @@ TEST(Spray, MoreSpritesTheFasterTheSourceMoves) {
   EXPECT_GT(spray_sprites_for_speed(s, 4.0f), spray_sprites_for_speed(s, 0.1f));
   // Through the system: a slow and a fast droplet, born at frame 10 (tick 10 at ds = 1).
   const auto a = one_droplet(0.1f, 0.6f, 0.0f), b = one_droplet(0.1f, 4.0f, 0.0f);
-  const Rig slow = make_rig(*a, s, 1), fast = make_rig(*b, s, 1);
+  Rig slow = make_rig(*a, s, 1), fast = make_rig(*b, s, 1);
   EXPECT_EQ(slow.spray.count_line(slow.sampler, 0, 10), spray_sprites_for_speed(s, 0.6f));
   EXPECT_EQ(fast.spray.count_line(fast.sampler, 0, 10), spray_sprites_for_speed(s, 4.0f));
   EXPECT_EQ(slow.spray.count_line(slow.sampler, 0, 9), 0u) << "not born yet";
@@ -104,7 +104,7 @@ TEST(Spray, OnlyThrownSpraySourcesNotFilmOrDrips) {
                           {3, 2.0f, 0.005f, 0.5f, 2.0f, 0.0f},
                           {4, 3.0f, 0.5f, 0.1f, 2.0f, 1.0f}};
   auto a = Asset::from_data(std::move(d)).value();
-  const Rig r = make_rig(*a, SpraySettings{});
+  Rig r = make_rig(*a, SpraySettings{});
   ASSERT_EQ(r.spray.sources(10).size(), 1u);
   EXPECT_EQ(r.spray.sources(10)[0].id, 1u);
   EXPECT_EQ(r.spray.sources(11).size(), 0u) << "born once, when it leaves the water";
@@ -115,7 +115,7 @@ TEST(Spray, PerLineThresholdsDecide) {
   s.threshold_min = 0.5f;
   s.threshold_max = 0.9f;
   auto a = one_droplet(0.7f, 1.0f, 1.0f);
-  const Rig r = make_rig(*a, s, 64);
+  Rig r = make_rig(*a, s, 64);
   int born = 0, not_born = 0;
   for (uint32_t k = 0; k < 64; ++k) {
     const uint32_t n = r.spray.count_line(r.sampler, k, 12);  // all lines reach frame 10 at tick 10
@@ -139,7 +139,7 @@ TEST(Spray, SpritesFlyBallisticallyWithDragAndDieByLifespan) {
   s.lifespan_min = 0.3f;
   s.lifespan_max = 0.6f;
   auto a = one_droplet(0.1f, 2.0f, 3.0f);
-  const Rig r = make_rig(*a, s, 1);
+  Rig r = make_rig(*a, s, 1);
   // ds = 1 and no noise: line 0 reaches frame 10 at tick 10.
   ASSERT_EQ(r.sampler.frame_at(0, 10), 10u);
   const std::vector<SpraySprite> at_birth = sprites(r, 0, 10), later = sprites(r, 0, 25);
@@ -179,7 +179,7 @@ TEST(Spray, SpritesShowUntilTheyFallBackIntoTheWater) {
       s.lifespan_min = s.lifespan_max = 1.5f;
       // Born at frame 10 at y = 0.5 (still water 0.3), and again one loop (120 ticks) later.
       auto a = one_droplet(0.1f, 1.0f, vy, 120);
-      const Rig r = make_rig(*a, s, 1);
+      Rig r = make_rig(*a, s, 1);
       const auto height = [&](double t) {  // v' = -g - c v from (0.5, vy), in double
         if (drag == 0) return 0.5 + vy * t - 0.5 * 9.81 * t * t;
         const double reach = (1 - std::exp(-drag * t)) / drag;
@@ -378,10 +378,54 @@ TEST(SprayCap, OnlyTheLinesThatEmitCostAndTheyAreSpreadEvenly) {
   s.max_sprites_per_particle = 8;
   s.sprites_per_speed = 10;
   auto a = one_droplet(0.1f, 3.0f, 1.0f);
-  const Rig r = make_rig(*a, s, 1);
+  Rig r = make_rig(*a, s, 1);
   ASSERT_GE(r.spray.count_line(r.sampler, 0, 12), 8u);
   std::vector<SpraySprite> out(8);
   EXPECT_EQ(r.spray.emit_line(r.sampler, 0, 12, 0, 1, 1, out.data(), 3), 3u);
+}
+
+// Each line's record of passings (spray.hpp) only spares the walk over its window: whatever a
+// system was asked before, and in whatever order, a line's sprites at a tick are bit for bit
+// those of a system never asked before. The ticks run forward one by one (with the sampler
+// there: its frame is used), then jump by less than, exactly and more than the window, go
+// back, repeat, and are asked with the sampler elsewhere.
+TEST(SprayRecord, WhatALineWasAskedBeforeChangesNothing) {
+  const auto asset = testing::make_synthetic_asset();
+  constexpr uint32_t kLines = 6;
+  LineSamplerSettings ls;
+  ls.lines = kLines;
+  ls.frames = uint32_t(asset->frame_count());
+  ls.ds = 1.7;  // frames a tick, fBm-jittered: ticks pass 1, 2 or 3 frames
+  ls.noise.amplitude = 0.5f;
+  LineSampler sampler = LineSampler::create(ls).value();
+  SpraySystem::Placement p;
+  p.tick_seconds = kTick;
+  const SpraySystem pristine = SpraySystem::create(SpraySettings{}, *asset, kLines, 7, p).value();
+  SpraySystem used = pristine;
+  const uint64_t H = pristine.history_ticks();
+  ASSERT_GT(H, 4u);
+  std::vector<uint64_t> ticks;
+  for (uint64_t t = 1; t <= 3 * H; ++t) ticks.push_back(t);
+  for (uint64_t step : {H - 1, H, H + 1, uint64_t(2), 5 * H, uint64_t(1)})
+    ticks.push_back(ticks.back() + step);
+  for (uint64_t t : {H / 2, H / 2, 2 * H, uint64_t(1), 7 * H}) ticks.push_back(t);
+  std::vector<SpraySprite> got(1 << 14), want(1 << 14);
+  int shown = 0;
+  for (size_t i = 0; i < ticks.size(); ++i) {
+    const uint64_t t = ticks[i];
+    sampler.set_tick(i % 5 == 4 ? t + 3 : t);  // now and then the sampler is elsewhere
+    for (uint32_t k = 0; k < kLines; ++k) {
+      SpraySystem fresh = pristine;
+      const uint32_t n = used.emit_line(sampler, k, t, 0, 1, 1, got.data(), uint32_t(got.size()));
+      ASSERT_EQ(n, fresh.emit_line(sampler, k, t, 0, 1, 1, want.data(), uint32_t(want.size())))
+          << "tick " << t << " line " << k;
+      ASSERT_LT(n, got.size());
+      EXPECT_EQ(std::memcmp(got.data(), want.data(), n * sizeof(SpraySprite)), 0)
+          << "tick " << t << " line " << k;
+      shown += n > 0;
+    }
+  }
+  EXPECT_GT(shown, int(ticks.size()));  // the comparison means something only with sprites
 }
 
 TEST(SprayCap, ACappedBuildIsTheSameWhateverTheCadenceAndThreads) {
