@@ -11,34 +11,43 @@ namespace breakwave {
 
 namespace {
 
+// The normal (mx, my, mz) made unit, or straight up where it has no length (or overflows).
+struct Normal {
+  float x, y, z;
+};
+inline Normal unit_normal(float mx, float my, float mz) {
+  const float len2 = mx * mx + my * my + mz * mz;
+  const bool ok = (len2 > 1e-30f) & (len2 < 1e30f);  // & not &&: no branch
+  const float inv = 1.0f / std::sqrt(ok ? len2 : 1.0f);
+  return {ok ? mx * inv : 0.0f, ok ? my * inv : 1.0f, ok ? mz * inv : 0.0f};
+}
+
 // The normals of vertices 1 .. n-2 (the same arithmetic as the ends'), written out as a plain
-// loop over restrict pointers so that it vectorises.
+// loop over restrict pointers so that it vectorises: unit (kUnit) or as they come, for
+// place_line to make unit once it has bent them.
+template <bool kUnit>
 void interior_normals(const float* __restrict x, const float* __restrict y,
                       const float* __restrict cx, const float* __restrict cy, float cz, uint32_t n,
                       float* __restrict nx, float* __restrict ny, float* __restrict nz) {
   for (uint32_t i = 1; i + 1 < n; ++i) {
     const float ax = x[i + 1] - x[i - 1], ay = y[i + 1] - y[i - 1];
     const float mx = -cz * ay, my = cz * ax, mz = cx[i] * ay - cy[i] * ax;
-    const float len2 = mx * mx + my * my + mz * mz;
-    const bool ok = (len2 > 1e-30f) & (len2 < 1e30f);
-    const float inv = 1.0f / std::sqrt(ok ? len2 : 1.0f);
-    nx[i] = ok ? mx * inv : 0.0f;
-    ny[i] = ok ? my * inv : 1.0f;
-    nz[i] = ok ? mz * inv : 0.0f;
+    const Normal u = kUnit ? unit_normal(mx, my, mz) : Normal{mx, my, mz};
+    nx[i] = u.x, ny[i] = u.y, nz[i] = u.z;
   }
 }
 
 // One line into the world (a plain loop over restrict pointers too): flume x along the line's
-// direction N, z along T = (-N.z, N.x); the normal goes through the inverse transpose of the
-// bend, whose z scale is 1 - bend x. Writes world x and z to wx, wz.
+// direction N, z along T = (-N.z, N.x); the normal (as it comes) goes through the inverse
+// transpose of the bend, whose z scale is 1 - bend x, and is made unit. Writes world x and z
+// to wx, wz.
 void place_line(const LineFrame& l, const float* __restrict x, uint32_t n, float* __restrict nx,
                 float* __restrict ny, float* __restrict nz, float* __restrict wx,
                 float* __restrict wz) {
   for (uint32_t i = 0; i < n; ++i) {
     const float c = nz[i] / (1.0f - l.bend * x[i]);
-    const float mx = nx[i] * l.nx - c * l.nz, mz = nx[i] * l.nz + c * l.nx;
-    const float inv = 1.0f / std::sqrt(mx * mx + ny[i] * ny[i] + mz * mz);
-    nx[i] = mx * inv, ny[i] *= inv, nz[i] = mz * inv;
+    const Normal u = unit_normal(nx[i] * l.nx - c * l.nz, ny[i], nx[i] * l.nz + c * l.nx);
+    nx[i] = u.x, ny[i] = u.y, nz[i] = u.z;
     wx[i] = l.ox + x[i] * l.nx, wz[i] = l.oz + x[i] * l.nz;
   }
 }
@@ -75,16 +84,16 @@ void WaveInstance::Impl::stage_normals(uint32_t begin, uint32_t end, BuildWorker
       const float ax = x[i1] - x[i0], ay = y[i1] - y[i0];  // along the outline
       // n = across x along (counter-clockwise seen from outside: up for a flat sea).
       const float mx = -cz * ay, my = cz * ax, mz = cx[i] * ay - cy[i] * ax;
-      const float len2 = mx * mx + my * my + mz * mz;
-      const bool ok = (len2 > 1e-30f) & (len2 < 1e30f);  // else straight up (& not &&: no branch)
-      const float inv = 1.0f / std::sqrt(ok ? len2 : 1.0f);
-      nx[i] = ok ? mx * inv : 0.0f;
-      ny[i] = ok ? my * inv : 1.0f;
-      nz[i] = ok ? mz * inv : 0.0f;
+      const Normal u = placed ? Normal{mx, my, mz} : unit_normal(mx, my, mz);  // placed: later
+      nx[i] = u.x, ny[i] = u.y, nz[i] = u.z;
     };
     normal(0, 0, n > 1 ? 1 : 0);  // one-sided tangents at the ends, central differences inside
     if (n > 1) normal(n - 1, n - 2, n - 1);
-    interior_normals(x, y, cx, cy, cz, n, nx, ny, nz);
+    if (!placed) {
+      interior_normals<true>(x, y, cx, cy, cz, n, nx, ny, nz);
+    } else {
+      interior_normals<false>(x, y, cx, cy, cz, n, nx, ny, nz);
+    }
     const float* foam_of = foam.data() + line_offset(b);
     SurfaceVertex* v = out_vertices + vbase[b];
     if (!placed) {
