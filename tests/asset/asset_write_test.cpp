@@ -17,36 +17,19 @@
 #include "asset_file_io.hpp"
 #include "breakwave/asset.hpp"
 #include "synthetic_asset.hpp"
+#include "temp_dir_test.hpp"
 
 namespace breakwave {
 namespace {
 
 namespace fs = std::filesystem;
 
-class AssetWrite : public ::testing::Test {
+class AssetWrite : public test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("breakwave-asset-write-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    fs::permissions(dir_, fs::perms::owner_all, fs::perm_options::add);
-    fs::remove_all(dir_);
-  }
   static std::string slurp(const fs::path& p) {
     std::ifstream in(p, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), {}};
   }
-  std::vector<std::string> entries() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir_)) names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  fs::path dir_;
 };
 
 TEST_F(AssetWrite, WritesAFileThatLoadsAndMatchesEncode) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "breakwave/asset.hpp"
+#include "temp_dir_test.hpp"
 #include "tool_run.hpp"
 
 namespace {
@@ -21,16 +22,8 @@ const std::string kBeach = std::string(BREAKWAVE_SOURCE_DIR) + "/data/scenes/bea
 using breakwave::test::run_tool;
 using breakwave::test::ToolRun;
 
-class BakeCli : public ::testing::Test {
+class BakeCli : public breakwave::test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("breakwave_bake_cli_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // An existing OUT the failing bakes must not touch.
   fs::path old_output() {
     const fs::path out = dir_ / "out.bwave";
@@ -42,12 +35,9 @@ class BakeCli : public ::testing::Test {
     std::string text;
     std::getline(in, text);
     EXPECT_EQ(text, "previous asset");
-    for (const auto& entry : fs::directory_iterator(dir_)) {
-      const std::string name = entry.path().filename().string();
+    for (const std::string& name : entries())
       EXPECT_TRUE(name == "out.bwave" || name == "log.txt") << "left behind: " << name;
-    }
   }
-  fs::path dir_;
 };
 
 TEST_F(BakeCli, BakeThenInfoThenLoad) {

@@ -15,6 +15,7 @@
 
 #include "breakwave/asset.hpp"
 #include "synthetic_asset.hpp"
+#include "temp_dir_test.hpp"
 #include "tool_run.hpp"
 
 namespace {
@@ -37,16 +38,8 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-class ToolSafety : public ::testing::Test {
+class ToolSafety : public breakwave::test::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("breakwave_tool_safety_" + std::to_string(getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // 60 s: each run here takes well under a second (a hang is what the alarm is for).
   ToolRun run(const std::vector<std::string>& args, breakwave::test::ToolOptions options = {}) {
     options.timeout_seconds = 60;
@@ -57,13 +50,6 @@ class ToolSafety : public ::testing::Test {
     EXPECT_EQ(r.exit_code, 1) << r.output;
     EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
   }
-  std::vector<std::string> entries(const fs::path& d) const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(d)) names.push_back(e.path().filename());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-  fs::path dir_;
 };
 
 // A FIFO with no writer: opening it for reading would block forever; a device would read
