@@ -67,7 +67,9 @@ WaveLandmarks wave_landmarks(const Asset& asset, float scale, const FrameGeometr
   // The highest ground a little up the beach: the eye stands above it. Only the baked ground
   // the water reaches counts: beyond the run-up the engine draws its own shore (ground_mesh).
   w.shore_y = w.still_water_y;
-  const float up_beach = std::min(shore + 1.5f * w.wave_height / scale, run_up_edge(asset));
+  const float run_up = run_up_edge(asset);
+  w.run_up_x = run_up * scale;
+  const float up_beach = std::min(shore + 1.5f * w.wave_height / scale, run_up);
   for (const Vec2f& p : asset.ground_profile())
     if (p.x <= up_beach) w.shore_y = std::max(w.shore_y, p.y * scale);
   return w;
@@ -80,7 +82,7 @@ GroundDesc world_ground(const Asset& asset, float scale, const WaveLandmarks& w)
   ground.ocean_inner_x = offshore_edge(asset) * scale;
   ground.wave_height = w.wave_height;
   ground.reach = 1000.0f * std::max(w.hi.x - w.lo.x, w.hi.z - w.lo.z);
-  ground.run_up_x = run_up_edge(asset) * scale;
+  ground.run_up_x = w.run_up_x;
   return ground;
 }
 

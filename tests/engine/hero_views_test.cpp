@@ -30,8 +30,9 @@ TEST(HeroViews, RunUpEdgeIsTheOutlinesFarthestPoint) {
   const float expected = data.frames[3].outline.back().x;
   const auto a = Asset::from_data(std::move(data)).value();
   EXPECT_FLOAT_EQ(run_up_edge(*a), expected);
-  // The world's ground keeps the profile up to there (in world units).
-  const WaveLandmarks w;
+  // The landmarks and the world's ground keep the profile up to there (in world units).
+  const WaveLandmarks w = wave_landmarks(*a, 2.0f, FrameGeometry{});
+  EXPECT_FLOAT_EQ(w.run_up_x, 2.0f * expected);
   EXPECT_FLOAT_EQ(world_ground(*a, 2.0f, w).run_up_x, 2.0f * expected);
 }
 

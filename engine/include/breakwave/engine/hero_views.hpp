@@ -44,6 +44,7 @@ struct WaveLandmarks {
   float shore_x = 1.0f;  // where the still water meets the beach
   float shore_y = 0.0f;  // the ground's height a little up the beach from shore_x
   float wave_height = 0.1f;
+  float run_up_x = 1.0f;  // run_up_edge: the furthest the water reaches up the beach
 };
 
 // The landmarks of `asset` played at `world_scale`, whose whole surface (every line, no
