@@ -10,14 +10,15 @@
 // frames are the same whatever the speed (unlike a benchmark that runs for a time), so two
 // revisions build the same surfaces and sprites. Prints the median over frames of the whole
 // build (begin_build .. end_build) and of each phase, in ms, the mean sprite count, and a digest
-// of every timed frame's vertices, indices and sprites (FNV-1a over their bytes): two runtimes
-// that build the same output print the same digest.
-// `coast` (a runtime with placement.hpp only) places the lines along a 12 m bay that starts at
-// the flume's origin heading along +z, the curve of bench_runtime's BM_Frame_Placement, so
-// the camera sees the same wave as on the straight flume.
+// of every timed frame's vertices, indices and sprites (FNV-1a over their bytes, 8 at a time): two
+// runtimes that build the same output print the same digest. `coast` (a runtime with placement.hpp
+// only) places the lines along a 12 m bay that starts at the flume's origin heading along +z, the
+// curve of bench_runtime's BM_Frame_Placement, so the camera sees the same wave as on the straight
+// flume.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <memory>
 #include <string>
@@ -40,10 +41,17 @@ double thread_ms() {
   return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
-// FNV-1a, 64 bits, over n bytes.
+// FNV-1a, 64 bits, over n bytes taken 8 at a time (the rest one by one): a frame's output is
+// a megabyte, and the digest should not take longer than the build.
 uint64_t fnv1a(uint64_t h, const void* data, size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
-  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
+  size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    uint64_t word;
+    std::memcpy(&word, p + i, 8);
+    h = (h ^ word) * 0x100000001b3ull;
+  }
+  for (; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
   return h;
 }
 
