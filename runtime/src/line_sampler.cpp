@@ -180,7 +180,7 @@ void LineSampler::Cursor::next() {
   ++tick_;
   if (units_ >= kUnitsPerFrame) {
     // A tick passes a frame or a few: a compare instead of two 64-bit divisions (the spray
-    // walk steps every line's cursor through its history, so this is the walk's hot path).
+    // steps a line's cursor through the ticks its record lacks, a whole window after a seek).
     const uint64_t F = s_->settings_.frames, whole = units_ >> kPositionBits;
     const uint64_t frame = whole < F ? frame_ + whole : frame_ + whole % F;
     frame_ = uint32_t(frame >= F ? frame - F : frame);
