@@ -1,5 +1,5 @@
-// Sky background, evaluated per pixel from the same procedural sky the cube map holds:
-// on llvmpipe a few ALU operations cost less than a cube-map fetch.
+// Sky background, evaluated per pixel from the procedural sky (sky_common.glsl) the water
+// reflects.
 in vec2 v_ndc;
 uniform mat3 u_world_from_view;  // camera rotation
 uniform vec2 u_inv_proj_scale;   // (1 / P[0][0], 1 / P[1][1])

@@ -1,8 +1,8 @@
 // Procedural sky radiance for a unit direction (y up): a horizon-to-zenith gradient,
 // a darker sea-coloured lower hemisphere, and the sun as a bright disc with a halo.
-// Pasted in front of sky_cube.frag.glsl (the environment map), sky_background.frag.glsl
-// (the background) and water.frag.glsl (the lean water's reflection), so all show the same sky. Powers are written as repeated squaring
-// and sqrt: on llvmpipe pow() is exp2(log2()) per pixel and costs several times more.
+// Pasted in front of sky_background.frag.glsl (the background), water.frag.glsl and
+// ocean.frag.glsl (the water's reflection), so all show the same sky. Powers are written as
+// repeated squaring and sqrt: on llvmpipe pow() is exp2(log2()) per pixel and costs several times more.
 uniform vec3 u_sun_dir;     // unit, towards the sun
 uniform vec3 u_sun_color;
 

@@ -4,17 +4,17 @@
 // version330.glsl (and water_lean.glsl for the lean path; water_plain.glsl or
 // water_swash.glsl for the triangles without foam, or also without a thin film, where those
 // terms are zero and not evaluated),
-// sky_common.glsl, which declares u_sun_dir and u_sun_color, and foam.glsl. The lean path
-// reads no texture: the deep-water colour stands for what is below, and the sky is
-// evaluated per pixel (on llvmpipe cheaper than the cube-map fetch; measured 4-6 ms of
-// 41-47 ms CPU per 100k-triangle frame at 1280x720).
+// sky_common.glsl, which declares u_sun_dir and u_sun_color, and foam.glsl. The reflected
+// sky is evaluated per pixel (sky_radiance), as the ocean and the background do: on
+// llvmpipe a few ALU operations cost less than a cube-map fetch (measured 3.5 ms of 48 ms
+// CPU per frame at the default view), and the sun's reflection is as sharp as the sun. The
+// lean path reads no texture: the deep-water colour stands for what is below.
 // The wave's water fades out where it is thin above the ground profile (the swash film on
 // the sand): its edge follows a height above the ground, not the end of each line's
 // outline, and a band of wet, darker sand lies under the thinnest film. The refracting
 // path mixes in what lies behind itself; the lean one has no copy of it and blends.
 in vec4 v_world_foam;  // xyz: world position, w: foam
 in vec3 v_normal;
-uniform samplerCube u_sky;
 uniform sampler2D u_scene_color;   // sky + ground, rendered before the water
 uniform sampler2D u_scene_depth;
 uniform mat4 u_view;
@@ -65,11 +65,7 @@ void main() {
   float m = 1.0 - cos_theta, m2 = m * m;
   float fresnel = kF0 + (1.0 - kF0) * (m2 * m2 * m);  // Schlick 1994; (1 - cos)^5 without pow()
   vec3 r = reflect(-v, n);
-#ifdef BREAKWAVE_LEAN_WATER
-  vec3 reflected = sky_radiance(r);  // the same sky as the cube map, cheaper than its fetch on llvmpipe
-#else
-  vec3 reflected = texture(u_sky, r).rgb;
-#endif
+  vec3 reflected = sky_radiance(r);
 #ifdef BREAKWAVE_LEAN_WATER
   vec3 refracted = u_scatter_color;
 #else

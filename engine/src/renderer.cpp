@@ -159,7 +159,7 @@ void Renderer::draw(const OrbitCamera& camera) {
       glBindFramebuffer(GL_FRAMEBUFFER, m.scene.framebuffer());
     });
   }
-  const detail::WaterInputs inputs{m.sky.cube_map(), m.behind.color(), m.behind.depth()};
+  const detail::WaterInputs inputs{m.behind.color(), m.behind.depth()};
   m.run(RenderPass::water, [&] { m.water.draw(frame, t, inputs); });
   // The ocean, and after it the bed it covers (ground_pass.hpp): of that only what shows
   // through the wave's footprint is shaded. Timed as the ocean's.

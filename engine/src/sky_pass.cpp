@@ -4,7 +4,6 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "shader_program.hpp"
-#include "sky_cubemap.hpp"
 
 namespace breakwave::engine::detail {
 
@@ -25,7 +24,6 @@ int first_sky_row(const glm::mat3& world_from_view, const glm::mat4& proj, int h
 
 SkyPass::~SkyPass() {
   if (program_) glDeleteProgram(program_);
-  if (cube_) glDeleteTextures(1, &cube_);
   if (empty_vao_) glDeleteVertexArrays(1, &empty_vao_);
 }
 
@@ -37,16 +35,12 @@ Status SkyPass::create(const RendererSettings& settings) {
   world_from_view_ = glGetUniformLocation(program_, "u_world_from_view");
   inv_proj_scale_ = glGetUniformLocation(program_, "u_inv_proj_scale");
   const glm::vec3 sun = glm::normalize(settings.sun_direction);
-  glUseProgram(program_);  // the sun is fixed at create, as in the cube map
+  glUseProgram(program_);  // the sun is fixed at create
   glUniform3fv(glGetUniformLocation(program_, "u_sun_dir"), 1, glm::value_ptr(sun));
   glUniform3fv(glGetUniformLocation(program_, "u_sun_color"), 1,
                glm::value_ptr(settings.sun_color));
   glUseProgram(0);
   glGenVertexArrays(1, &empty_vao_);
-  Result<GLuint> cube = make_sky_cubemap(settings.environment_size, settings.sun_direction,
-                                         settings.sun_color, empty_vao_);
-  if (!cube) return cube.status();
-  cube_ = cube.value();
   return Status::Ok();
 }
 

@@ -1,6 +1,6 @@
 // Pass 5: the sky background, per pixel from the procedural sky (shaders/sky_common.glsl),
 // only on the rows that can see sky above its flat lower part, and only where nothing was
-// drawn (it sits at the far plane). Also owns the sky cube map the water reflects.
+// drawn (it sits at the far plane).
 #pragma once
 
 #include "breakwave/engine/renderer.hpp"
@@ -26,12 +26,10 @@ class SkyPass {
   SkyPass& operator=(const SkyPass&) = delete;
 
   Status create(const RendererSettings& settings);
-  GLuint cube_map() const { return cube_; }
-  GLuint empty_vertex_array() const { return empty_vao_; }
   void draw(const FrameContext& frame) const;
 
  private:
-  GLuint program_ = 0, cube_ = 0;
+  GLuint program_ = 0;
   GLuint empty_vao_ = 0;  // the full-screen triangle needs a bound VAO but no attributes
   GLint world_from_view_ = -1, inv_proj_scale_ = -1;
 };

@@ -70,9 +70,8 @@ Status WaterPass::create(const RendererSettings& s) {
       glUniform3fv(loc("u_shallow_color"), 1, glm::value_ptr(s.water_shallow_color));
       glUniform1f(loc("u_refraction_scale"), s.refraction_scale);
       glUniform1f(loc("u_glint_power"), s.glint_power);
-      glUniform1i(loc("u_sky"), 0);
-      glUniform1i(loc("u_scene_color"), 1);
-      glUniform1i(loc("u_scene_depth"), 2);
+      glUniform1i(loc("u_scene_color"), 0);
+      glUniform1i(loc("u_scene_depth"), 1);
     }
   glUseProgram(0);
 
@@ -217,10 +216,8 @@ void WaterPass::use(const FrameContext& frame, const RenderToggles& toggles,
   glUniform1f(p.foam_scale, 12.0f / wave_height_);  // foam cells a 12th of the wave height
   if (toggles.refraction) {
     glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_CUBE_MAP, inputs.sky_cube);
-    glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, inputs.behind_color);
-    glActiveTexture(GL_TEXTURE2);
+    glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, inputs.behind_depth);
     glActiveTexture(GL_TEXTURE0);
   }

@@ -15,7 +15,7 @@ constexpr int kGroundSamples = 128;  // water.frag.glsl's kGroundSamples
 
 // The textures the refracting water reads.
 struct WaterInputs {
-  GLuint sky_cube = 0, behind_color = 0, behind_depth = 0;
+  GLuint behind_color = 0, behind_depth = 0;
 };
 
 // Attribute pointers 0..2 (position, normal, foam) for SurfaceVertex data in the bound

@@ -276,8 +276,7 @@ int main(int argc, char** argv) {
   app.add_option("--png-frame", o.png_frame, "measured frame to save (default: the last)");
   app.add_option("--json", o.json_path, "write the figures as JSON");
   app.add_flag("--no-render", o.no_render, "runtime only: no GL context, no upload or draw");
-  app.add_flag("--lean", o.lean,
-               "lean water shader (no refraction, sky per pixel instead of the cube map)");
+  app.add_flag("--lean", o.lean, "lean water shader (no refraction, no texture reads)");
   app.add_flag("--no-spray", o.no_spray, "do not draw spray sprites");
   app.add_flag("--no-world", o.no_world,
                "the slab only: no ocean, no ground beyond the slab (what each costs)");

@@ -8,14 +8,14 @@
 //      with GroundDesc::surroundings the beach continued beyond the slab to the horizon;
 //   2. that target is copied so the water can read it (screen-space refraction and the
 //      thickness of water for absorption);
-//   3. water: the surface, with reflection from a procedural sky cube map made at
-//      create(), Schlick Fresnel, Beer-Lambert absorption (depth colour), light through the
-//      thin lip, a sun glint and procedural foam (shaders/foam.glsl);
+//   3. water: the surface, with reflection of the procedural sky (per pixel), Schlick
+//      Fresnel, Beer-Lambert absorption (depth colour), light through the thin lip, a sun
+//      glint and procedural foam (shaders/foam.glsl);
 //   4. ocean: with surroundings, a still-water sheet around the wave to the horizon, shaded
 //      as the wave's water is where it lies still, with the bed it shows computed in its
 //      shader (no texture reads; the ground under it is not drawn but where it can show
 //      through the wave's footprint);
-//   5. sky: the cube map's procedural sky, per pixel, only where nothing else was drawn;
+//   5. sky: the procedural sky, per pixel, only where nothing else was drawn;
 //   6. spray: soft point sprites (Gaussian falloff), alpha-blended, sized by distance.
 // The result stays in the renderer's framebuffer: read_pixels() or present().
 // A GL 3.3+ core context must be current on the calling thread for every call.
@@ -36,12 +36,11 @@
 
 namespace breakwave::engine {
 
-// What is fixed at create(): the sky cube map and the programs are made from it. Read it
+// What is fixed at create(): the programs are made from it. Read it
 // back with Renderer::settings(); width and height follow resize().
 struct RendererSettings {
   int width = 1280;
   int height = 720;
-  int environment_size = 64;                      // texels per cube-map face
   glm::vec3 sun_direction{0.35f, 0.55f, -0.76f};  // towards the sun; normalised at use
   glm::vec3 sun_color{1.0f, 0.95f, 0.85f};
   glm::vec3 ground_color{0.76f, 0.68f, 0.52f};         // sand
