@@ -14,7 +14,11 @@
 // outline, and a band of wet, darker sand lies under the thinnest film. The refracting
 // path mixes in what lies behind itself; the lean one has no copy of it and blends.
 in vec4 v_world_foam;  // xyz: world position, w: foam
+#ifdef BREAKWAVE_NO_SWASH
 in vec3 v_normal;
+#else
+in vec4 v_normal_film;  // xyz: normal, w: the swash film (water.vert.glsl)
+#endif
 uniform sampler2D u_scene_color;   // sky + ground, rendered before the water
 uniform sampler2D u_scene_depth;
 uniform mat4 u_view;
@@ -27,14 +31,6 @@ uniform vec3 u_shallow_color;      // in-scattered colour of thin water (the lit
 uniform float u_refraction_scale;  // screen-space offset per unit normal tilt per metre
 uniform float u_glint_power;
 uniform vec2 u_crest;              // (still-water y [m], 1 / wave height [1/m])
-#ifndef BREAKWAVE_NO_SWASH
-const int kGroundSamples = 128;
-uniform float u_ground[kGroundSamples];  // ground profile height [m] at evenly spaced x
-// (x of the first sample [m], samples per metre, film height where the fade starts [m],
-// 1 / the fade's height [1/m])
-uniform vec4 u_ground_x;
-uniform float u_swash_x;  // [m] seaward of this x the water is never thin over the ground
-#endif
 out vec4 o_color;
 
 const float kF0 = 0.02;  // reflectance at normal incidence for water, ((1.33 - 1) / (1.33 + 1))^2
@@ -45,19 +41,14 @@ float linear_depth(float d) {
   return n * f / (f - d * (f - n));
 }
 
-#ifndef BREAKWAVE_NO_SWASH
-// The ground's height under x (linear between samples, flat beyond the ends).
-float ground_height(float x) {
-  float t = clamp((x - u_ground_x.x) * u_ground_x.y, 0.0, float(kGroundSamples - 1));
-  int i = min(int(t), kGroundSamples - 2);
-  return mix(u_ground[i], u_ground[i + 1], t - float(i));
-}
-#endif
-
 void main() {
   vec3 v_world = v_world_foam.xyz;
   float v_foam = v_world_foam.w;
+#ifdef BREAKWAVE_NO_SWASH
   vec3 n = normalize(v_normal);
+#else
+  vec3 n = normalize(v_normal_film.xyz);
+#endif
   vec3 v = normalize(u_eye - v_world);
   bool underside = dot(n, v) < 0.0;
   if (underside) n = -n;  // the inside of an overturning lip faces the camera
@@ -115,11 +106,8 @@ void main() {
   // The swash edge: as the water thins towards the ground it goes from opaque to a dark
   // veil (wet sand seen through a film) to nothing. The outlines are the tops of the
   // bake's particles, so they end a few particle sizes above the ground: the fade starts
-  // above it, and its edge is a height above the ground, not the end of each line. Only
-  // shoreward of u_swash_x can the film be that thin (the rest skips the lookup).
-  float film = v_world.x > u_swash_x
-                   ? (v_world.y - ground_height(v_world.x) - u_ground_x.z) * u_ground_x.w
-                   : 1.0;
+  // above it, and its edge is a height above the ground, not the end of each line.
+  float film = v_normal_film.w;
   if (film < 1.0) {
     float body_alpha = smoothstep(0.3, 1.0, film);
     alpha = mix(0.4 * smoothstep(0.0, 0.3, film), 1.0, body_alpha);

@@ -35,14 +35,16 @@ Status WaterPass::create(const RendererSettings& s) {
                                                       "none.glsl"};
   for (int kind = 0; kind < kKinds; ++kind)
     for (bool lean : {false, true}) {
-      Result<GLuint> built = build_program(
-          {"water.vert.glsl"}, {"version330.glsl", lean ? "water_lean.glsl" : "none.glsl",
-                                kind_file[static_cast<size_t>(kind)], "sky_common.glsl",
-                                "foam.glsl", "water.frag.glsl"});
+      const char* kind_defines = kind_file[static_cast<size_t>(kind)];
+      Result<GLuint> built =
+          build_program({"version330.glsl", kind_defines, "water.vert.glsl"},
+                        {"version330.glsl", lean ? "water_lean.glsl" : "none.glsl", kind_defines,
+                         "sky_common.glsl", "foam.glsl", "water.frag.glsl"});
       if (!built) return built.status();
       program(static_cast<Kind>(kind), lean).id = built.value();
     }
-  Result<GLuint> line = build_program({"water.vert.glsl"}, {"line.frag.glsl"});
+  Result<GLuint> line =
+      build_program({"version330.glsl", "water_plain.glsl", "water.vert.glsl"}, {"line.frag.glsl"});
   if (!line) return line.status();
   line_program_ = line.value();
   line_view_proj_ = glGetUniformLocation(line_program_, "u_view_proj");
@@ -61,7 +63,6 @@ Status WaterPass::create(const RendererSettings& s) {
       p.foam_scale = loc("u_foam_scale");
       p.ground = loc("u_ground");  // -1 in the plain ones
       p.ground_x = loc("u_ground_x");
-      p.swash_x = loc("u_swash_x");
       glUseProgram(p.id);  // what is fixed at create
       glUniform3fv(loc("u_sun_dir"), 1, glm::value_ptr(sun));
       glUniform3fv(loc("u_sun_color"), 1, glm::value_ptr(s.sun_color));
@@ -98,7 +99,7 @@ void bind_surface_vertex_layout() {
 void WaterPass::set_world(const GroundDesc& ground) {
   still_water_y_ = ground.still_water_y;
   wave_height_ = ground.wave_height > 0.0f ? ground.wave_height : 1.0f;
-  // The profile in world units, sampled evenly over its x range for water.frag.glsl's
+  // The profile in world units, sampled evenly over its x range for water.vert.glsl's
   // ground_height(); without a profile the ground is far below (no swash edge).
   std::array<float, kGroundSamples> height;
   height.fill(-1.0e6f);
@@ -121,7 +122,8 @@ void WaterPass::set_world(const GroundDesc& ground) {
   }
   // The film can be thinner than the fade only where the ground is within reach of the
   // lowest water (a trough, taken as a wave height below still water): from one sample
-  // seaward of the first such sample on.
+  // seaward of the first such sample on. Seaward of it upload() need not look the ground up
+  // (the film there is over the fade's top, as water.vert.glsl finds it).
   const float reach = still_water_y_ - (1.0f + kSwashStart + kSwashFade) * wave_height_;
   float swash_x = 1.0e30f;  // none: no ground within reach
   for (int i = 0; i < kGroundSamples; ++i)
@@ -139,12 +141,11 @@ void WaterPass::set_world(const GroundDesc& ground) {
     glUniform1fv(p->ground, kGroundSamples, height.data());
     glUniform4f(p->ground_x, x0, per_metre, kSwashStart * wave_height_,
                 1.0f / (kSwashFade * wave_height_));
-    glUniform1f(p->swash_x, swash_x);
   }
   glUseProgram(0);
 }
 
-float WaterPass::ground_height(float x) const {  // water.frag.glsl's ground_height
+float WaterPass::ground_height(float x) const {  // water.vert.glsl's ground_height
   const float t = std::clamp((x - ground_x0_) * ground_per_metre_, 0.0f,
                              static_cast<float>(kGroundSamples - 1));
   const int i = std::min(static_cast<int>(t), kGroundSamples - 2);
@@ -167,9 +168,10 @@ void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
   // The triangles by what they need (draw() shades each range with its own program), each
   // in draw order: foam where any vertex is over the foam threshold (the interpolated foam
   // lies between the vertices'), else the swash term where any vertex's film over the
-  // ground is within a margin of the fade's top, else neither.
-  const float film_margin = 0.25f * wave_height_;  // the ground bends little over a triangle
-  vertex_kind_.resize(vtx.size());                 // grows once, reused
+  // ground is under the fade's top (water.vert.glsl interpolates the film between the
+  // vertices'; the margin is for rounding), else neither.
+  const float film_margin = 1e-3f * wave_height_;
+  vertex_kind_.resize(vtx.size());  // grows once, reused
   for (size_t i = 0; i < vtx.size(); ++i) {
     const SurfaceVertex& v = vtx[i];
     vertex_kind_[i] = v.foam > kFoamShown ? Kind::full

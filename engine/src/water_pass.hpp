@@ -11,7 +11,7 @@
 
 namespace breakwave::engine::detail {
 
-constexpr int kGroundSamples = 128;  // water.frag.glsl's kGroundSamples
+constexpr int kGroundSamples = 128;  // water.vert.glsl's kGroundSamples
 
 // The textures the refracting water reads.
 struct WaterInputs {
@@ -45,7 +45,7 @@ class WaterPass {
   struct Program {
     GLuint id = 0;
     GLint view_proj = -1, view = -1, eye = -1, sun_dir = -1, inv_viewport = -1, depth_params = -1,
-          crest = -1, foam_scale = -1, ground = -1, ground_x = -1, swash_x = -1;
+          crest = -1, foam_scale = -1, ground = -1, ground_x = -1;
   };
   // Which terms a triangle's shading needs: none, the swash edge's, or also the foam's.
   enum class Kind { plain, swash, full };
