@@ -66,6 +66,6 @@ void main() {
     refracted = mix(refracted, bed, transmittance);
   }
 #endif
-  float glint = pow(max(dot(r, u_sun_dir), 0.0), u_glint_power);
+  float glint = sun_glint(r, u_glint_power);
   o_color = vec4(mix(refracted, reflected, fresnel) + u_sun_color * glint * 3.0, 1.0);
 }

@@ -25,3 +25,11 @@ vec3 sky_radiance(vec3 d) {
   c += u_sun_color * smoothstep(0.9990, 0.9995, s) * 4.0;  // the disc (~1.5 degrees)
   return c;
 }
+
+// The sun's glint off water in the reflected direction r: the cosine of r's angle to the
+// sun to the power `power` (a Phong lobe), as exp2(power * log2(e) * (cos - 1)): for a
+// sharp glint (power >> 1) the same lobe, since ln(cos) ~ cos - 1 near 1 where the glint is
+// and both vanish elsewhere, for one exp2 instead of pow()'s log2 and exp2.
+float sun_glint(vec3 r, float power) {
+  return exp2(power * 1.442695 * (dot(r, u_sun_dir) - 1.0));
+}

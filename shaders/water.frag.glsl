@@ -82,7 +82,7 @@ void main() {
 #endif
 
   vec3 color = mix(refracted, reflected, fresnel);
-  float glint = pow(max(dot(r, u_sun_dir), 0.0), u_glint_power);
+  float glint = sun_glint(r, u_glint_power);
   // Light through the thin lip: no depth of the wave itself is at hand, so the thickness
   // is estimated from cues: the underside of a curl (the normal faced away), high on the
   // crest, and seen edge-on (a sheet is thinnest along its normal, so a grazing view sees
