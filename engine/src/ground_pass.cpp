@@ -133,28 +133,12 @@ void GroundPass::set_ground(const GroundDesc& ground) {
 
 void GroundPass::draw_under_sheet(const FrameContext& frame) const {
   if (under_sheet_.index_count() == 0) return;
-  // The footprint's corners on the screen, in pixels; none may lie behind the eye.
-  glm::vec2 lo(1e30f), hi(-1e30f);
-  bool whole_screen = false;
-  for (int c = 0; c < 4; ++c) {
-    const glm::vec4 clip =
-        frame.view_proj * glm::vec4(c & 1 ? footprint_[1].x : footprint_[0].x, footprint_[0].y,
-                                    c & 2 ? footprint_[1].z : footprint_[0].z, 1.0f);
-    if (!(clip.w > frame.near_plane)) whole_screen = true;
-    const glm::vec2 pixel =
-        (glm::vec2(clip) / clip.w * 0.5f + 0.5f) *
-        glm::vec2(static_cast<float>(frame.width), static_cast<float>(frame.height));
-    lo = glm::min(lo, pixel);
-    hi = glm::max(hi, pixel);
-  }
-  if (!whole_screen) {
-    const int x0 = std::clamp(static_cast<int>(std::floor(lo.x)) - 1, 0, frame.width);
-    const int y0 = std::clamp(static_cast<int>(std::floor(lo.y)) - 1, 0, frame.height);
-    const int x1 = std::clamp(static_cast<int>(std::ceil(hi.x)) + 1, 0, frame.width);
-    const int y1 = std::clamp(static_cast<int>(std::ceil(hi.y)) + 1, 0, frame.height);
-    if (x1 <= x0 || y1 <= y0) return;
+  // The footprint's rectangle on the screen (a pixel wider), or all of it where a corner
+  // lies behind the eye.
+  if (const std::optional<ScreenRect> r = screen_rect(frame, footprint_[0], footprint_[1], 1.0f)) {
+    if (r->empty()) return;
     glEnable(GL_SCISSOR_TEST);
-    glScissor(x0, y0, x1 - x0, y1 - y0);
+    glScissor(r->x0, r->y0, r->x1 - r->x0, r->y1 - r->y0);
   }
   draw(frame, under_sheet_);
   glDisable(GL_SCISSOR_TEST);

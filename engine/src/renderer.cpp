@@ -150,14 +150,18 @@ void Renderer::draw(const OrbitCamera& camera) {
   // Keep what lies behind the water for refraction and thickness. The sky is not in it
   // yet: behind water that has only sky beyond it the thickness is the far plane's, so
   // nothing of that colour is transmitted (exp(-absorption * thickness) ~ 0).
+  // Only the part the water reads is copied.
   if (t.refraction && !t.wireframe) {
-    m.run(RenderPass::scene_copy, [&] {
-      glBindFramebuffer(GL_READ_FRAMEBUFFER, m.scene.framebuffer());
-      glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.behind.framebuffer());
-      glBlitFramebuffer(0, 0, frame.width, frame.height, 0, 0, frame.width, frame.height,
-                        GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-      glBindFramebuffer(GL_FRAMEBUFFER, m.scene.framebuffer());
-    });
+    const detail::ScreenRect r =
+        m.water.reads(frame).value_or(detail::ScreenRect{0, 0, frame.width, frame.height});
+    if (!r.empty())
+      m.run(RenderPass::scene_copy, [&] {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, m.scene.framebuffer());
+        glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.behind.framebuffer());
+        glBlitFramebuffer(r.x0, r.y0, r.x1, r.y1, r.x0, r.y0, r.x1, r.y1,
+                          GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        glBindFramebuffer(GL_FRAMEBUFFER, m.scene.framebuffer());
+      });
   }
   const detail::WaterInputs inputs{m.behind.color(), m.behind.depth()};
   m.run(RenderPass::water, [&] { m.water.draw(frame, t, inputs); });

@@ -50,6 +50,7 @@ Status WaterPass::create(const RendererSettings& s) {
   line_view_proj_ = glGetUniformLocation(line_program_, "u_view_proj");
   line_color_ = glGetUniformLocation(line_program_, "u_color");
 
+  refraction_scale_ = s.refraction_scale;
   const glm::vec3 sun = glm::normalize(s.sun_direction);
   for (auto& by_kind : programs_)
     for (Program& p : by_kind) {  // lean ones lack the textures (-1)
@@ -172,8 +173,11 @@ void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
   // vertices'; the margin is for rounding), else neither.
   const float film_margin = 1e-3f * wave_height_;
   vertex_kind_.resize(vtx.size());  // grows once, reused
+  lo_ = glm::vec3(1e30f), hi_ = glm::vec3(-1e30f);
   for (size_t i = 0; i < vtx.size(); ++i) {
     const SurfaceVertex& v = vtx[i];
+    lo_ = glm::min(lo_, glm::vec3(v.px, v.py, v.pz));
+    hi_ = glm::max(hi_, glm::vec3(v.px, v.py, v.pz));
     vertex_kind_[i] = v.foam > kFoamShown ? Kind::full
                       : v.px > swash_x_ && v.py - ground_height(v.px) < swash_top_ + film_margin
                           ? Kind::swash
@@ -202,6 +206,15 @@ void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
   }
   mesh_.upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex), ordered.data(),
                static_cast<uint32_t>(ordered.size()));
+}
+
+std::optional<ScreenRect> WaterPass::reads(const FrameContext& frame) const {
+  if (mesh_.index_count() == 0) return ScreenRect{};
+  const std::optional<ScreenRect> own = screen_rect(frame, lo_, hi_, 0.0f);
+  if (!own) return std::nullopt;
+  const float bend =
+      refraction_scale_ / own->nearest * static_cast<float>(std::max(frame.width, frame.height));
+  return screen_rect(frame, lo_, hi_, bend + 1.0f);
 }
 
 void WaterPass::use(const FrameContext& frame, const RenderToggles& toggles,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "breakwave/engine/renderer.hpp"
@@ -37,6 +38,11 @@ class WaterPass {
   // the terms each triangle's shading needs (none, the swash edge's, the foam's too).
   void upload(const FrameGeometry& geometry, const glm::vec3* eye);
   uint32_t triangles() const { return mesh_.index_count() / 3; }
+  // The part of the screen the refracting water reads of the scene behind it (WaterInputs):
+  // the rectangle of the surface's bounding box grown by the lookup's largest bend
+  // (water.frag.glsl: tilt x refraction scale / view depth, the tilt at most 1); nothing
+  // where the box reaches behind the eye (it may read anywhere). Empty without a surface.
+  std::optional<ScreenRect> reads(const FrameContext& frame) const;
 
   void draw(const FrameContext& frame, const RenderToggles& toggles,
             const WaterInputs& inputs) const;
@@ -65,6 +71,8 @@ class WaterPass {
   GLuint line_program_ = 0;
   GLint line_view_proj_ = -1, line_color_ = -1;
   MeshBuffers mesh_;
+  glm::vec3 lo_{0.0f}, hi_{0.0f};  // the uploaded surface's bounding box
+  float refraction_scale_ = 0.0f;
   // The upload's triangles by kind (the plain part then holds all of them in draw order);
   // they grow once and are reused.
   std::array<std::vector<uint32_t>, kKinds> parts_;

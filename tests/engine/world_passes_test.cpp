@@ -5,7 +5,10 @@
 
 #include <cmath>
 #include <glm/glm.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <optional>
 
+#include "frame_context.hpp"
 #include "ground_pass.hpp"
 #include "ocean_pass.hpp"
 
@@ -156,6 +159,46 @@ TEST(WorldPasses, GroundUnderTheSheetAwayFromTheWaveIsDrawnAfterTheOcean) {
   EXPECT_NEAR(w.footprint[1].x, b.shoreline(), 1e-4f);
   EXPECT_FLOAT_EQ(w.footprint[0].z, 0.0f);
   EXPECT_FLOAT_EQ(w.footprint[1].z, 2.0f);
+}
+
+// The rectangles the passes scissor or copy by (the bed under the ocean, the scene behind
+// the water): a box's projection, grown by the margin and clamped; nothing behind the eye.
+TEST(ScreenRect, HoldsTheBoxsProjection) {
+  FrameContext f;
+  f.width = 200;
+  f.height = 100;
+  f.near_plane = 0.1f;
+  f.view = glm::lookAt(glm::vec3(0, 0, 10), glm::vec3(0), glm::vec3(0, 1, 0));
+  f.proj = glm::perspective(1.0f, 2.0f, f.near_plane, 100.0f);
+  f.view_proj = f.proj * f.view;
+  const glm::vec3 lo(-1, -1, -1), hi(1, 1, 1);
+  const std::optional<ScreenRect> r = screen_rect(f, lo, hi, 0.0f);
+  ASSERT_TRUE(r.has_value());
+  EXPECT_FLOAT_EQ(r->nearest, 9.0f);  // the face at z = 1, 9 m from the eye
+  // The near face's corners project to 100 +- 100 / (2 tan(0.5) 9) * 1 px across (x, with
+  // the aspect 2) and 50 +- 50 / (tan(0.5) 9) up.
+  const float half_x = 100.0f / (2.0f * std::tan(0.5f) * 9.0f),
+              half_y = 50.0f / (std::tan(0.5f) * 9.0f);
+  EXPECT_EQ(r->x0, static_cast<int>(std::floor(100.0f - half_x)));
+  EXPECT_EQ(r->x1, static_cast<int>(std::ceil(100.0f + half_x)));
+  EXPECT_EQ(r->y0, static_cast<int>(std::floor(50.0f - half_y)));
+  EXPECT_EQ(r->y1, static_cast<int>(std::ceil(50.0f + half_y)));
+  const std::optional<ScreenRect> grown = screen_rect(f, lo, hi, 5.0f);
+  ASSERT_TRUE(grown.has_value());
+  EXPECT_EQ(grown->x0, static_cast<int>(std::floor(100.0f - half_x - 5.0f)));
+  EXPECT_EQ(grown->y1, static_cast<int>(std::ceil(50.0f + half_y + 5.0f)));
+  const std::optional<ScreenRect> wide = screen_rect(f, lo, hi, 1000.0f);  // clamped to the frame
+  ASSERT_TRUE(wide.has_value());
+  EXPECT_EQ(wide->x0, 0);
+  EXPECT_EQ(wide->y0, 0);
+  EXPECT_EQ(wide->x1, 200);
+  EXPECT_EQ(wide->y1, 100);
+  const std::optional<ScreenRect> aside =
+      screen_rect(f, lo + glm::vec3(50, 0, 0), hi + glm::vec3(50, 0, 0), 0.0f);
+  ASSERT_TRUE(aside.has_value());
+  EXPECT_TRUE(aside->empty()) << "off the screen";
+  EXPECT_FALSE(screen_rect(f, glm::vec3(-1, -1, 5), glm::vec3(1, 1, 12), 0.0f).has_value())
+      << "a corner behind the eye";
 }
 
 }  // namespace
