@@ -1,8 +1,8 @@
 // Procedural sky radiance for a unit direction (y up): a horizon-to-zenith gradient,
 // a darker sea-coloured lower hemisphere, and the sun as a bright disc with a halo.
-// Pasted in front of sky_cube.frag.glsl (the environment map), sky_background.frag.glsl
-// (the background) and water.frag.glsl (the lean water's reflection), so all show the same sky. Powers are written as repeated squaring
-// and sqrt: on llvmpipe pow() is exp2(log2()) per pixel and costs several times more.
+// Pasted in front of sky_background.frag.glsl (the background), water.frag.glsl and
+// ocean.frag.glsl (the water's reflection), so all show the same sky. Powers are written as
+// repeated squaring and sqrt: on llvmpipe pow() is exp2(log2()) per pixel and costs several times more.
 uniform vec3 u_sun_dir;     // unit, towards the sun
 uniform vec3 u_sun_color;
 
@@ -24,4 +24,12 @@ vec3 sky_radiance(vec3 d) {
   c += u_sun_color * fade * (0.25 * s8 + 0.6 * s64);
   c += u_sun_color * smoothstep(0.9990, 0.9995, s) * 4.0;  // the disc (~1.5 degrees)
   return c;
+}
+
+// The sun's glint off water in the reflected direction r: the cosine of r's angle to the
+// sun to the power `power` (a Phong lobe), as exp2(power * log2(e) * (cos - 1)): for a
+// sharp glint (power >> 1) the same lobe, since ln(cos) ~ cos - 1 near 1 where the glint is
+// and both vanish elsewhere, for one exp2 instead of pow()'s log2 and exp2.
+float sun_glint(vec3 r, float power) {
+  return exp2(power * 1.442695 * (dot(r, u_sun_dir) - 1.0));
 }
