@@ -3,4 +3,4 @@
 in vec3 v_lit;
 in vec2 v_ground_xz;
 out vec4 o_color;
-void main() { o_color = vec4(v_lit * ground_ripple(v_ground_xz), 1.0); }
+void main() { o_color = vec4(v_lit * ground_ripple(v_ground_xz, fwidth(v_ground_xz)), 1.0); }

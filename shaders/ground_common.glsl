@@ -1,8 +1,8 @@
 // The ground's shading, shared by the ground pass and the ocean pass (which shades the bed
 // it sees through still water itself, so the ground under it is not drawn): Lambert under
-// the sun plus sky ambient, with faint ripples along x so refraction through the water has
-// something to bend. Assembled after sky_common.glsl, which declares u_sun_dir and
-// u_sun_color.
+// the sun plus sky ambient, with faint ripples along the shore and a little grain, so the
+// sand reads as sand and refraction through the water has something to bend. Assembled
+// after sky_common.glsl, which declares u_sun_dir and u_sun_color.
 uniform vec3 u_ground_color;
 uniform float u_ripple_frequency;  // [1/m]
 
@@ -14,10 +14,40 @@ vec3 ground_lit(vec3 n) {
   return u_ground_color * (ambient + u_sun_color * lambert * 0.9);
 }
 
-// The ripples' brightness at a ground point (x, z). Triangle waves, not sin(): the ground
-// reaches the horizon, and on llvmpipe sin() per pixel is dear.
-float ground_ripple(vec2 xz) {
-  vec2 phase = vec2(xz.x, xz.y * 0.37) * (u_ripple_frequency * 0.15915494);  // cycles (1 / 2 pi)
-  vec2 wave = abs(fract(phase) - 0.5) * 4.0 - 1.0;  // triangle waves in [-1, 1]
-  return 0.92 + 0.08 * wave.x * wave.y;
+// A hash of a lattice cell without sin(): Dave Hoskins' "hash without sine" (hash12), as
+// foam.glsl's (the ground's programs do not include that file).
+float ground_hash(vec2 c) {
+  vec3 p = fract(vec3(c.xyx) * 0.1031);
+  p += dot(p, p.yzx + 33.33);
+  return fract((p.x + p.y) * p.z);
+}
+
+// A smooth periodic bump in [0, 1] of t (one per unit; flat where it wraps): a quartic, not
+// sin(), which on llvmpipe is a long polynomial per pixel.
+float ground_bump(float t) {
+  float f = fract(t);
+  float g = f * (1.0 - f);
+  return 16.0 * g * g;
+}
+
+// The sand's brightness at a ground point (x, z), mean 0.92: wave ripples whose crests run
+// along the shore (z), bent gently and stronger in some stretches than in others, and a
+// little grain. Each fades to its mean where its period gets smaller than a few pixels, so
+// the distance is calm instead of a moire: `footprint` is fwidth(xz), the ground a pixel
+// covers [m] (taken by the caller: ground_common.glsl is in vertex shaders too, which have
+// no derivatives). Triangle waves and a quartic, not sin(): the ground reaches the horizon.
+float ground_ripple(vec2 xz, vec2 footprint) {
+  // The crests bend: x shifted by two bumps of z, a few metres long (slopes under 10 deg).
+  float bend = 0.18 * ground_bump(xz.y * 0.23) + 0.45 * ground_bump(xz.y * 0.071 + 0.37);
+  float cycles = u_ripple_frequency * 0.15915494;  // per metre (1 / 2 pi)
+  float phase = (xz.x + bend) * cycles;
+  float wave = abs(fract(phase) - 0.5) * 4.0 - 1.0;                 // triangle in [-1, 1]
+  float strength = 0.04 + 0.035 * ground_bump(xz.y * 0.13 + xz.x * 0.05);
+  float ripple = strength * wave * (1.0 - smoothstep(0.2, 0.45, footprint.x * cycles));
+  // Grain: a random brightness per centimetre, shown only where a grain is one to four
+  // pixels (smaller, it would shimmer; larger, it would show squares).
+  float grain_pixel = 100.0 * length(footprint);
+  float grain = 0.06 * (ground_hash(floor(xz * 100.0)) - 0.5) * smoothstep(0.2, 0.35, grain_pixel) *
+                (1.0 - smoothstep(0.7, 1.0, grain_pixel));
+  return 0.92 + ripple + grain;
 }

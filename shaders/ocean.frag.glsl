@@ -61,8 +61,10 @@ void main() {
   float thickness = t * dot(v_ray, u_forward);
   vec3 transmittance = exp(-u_absorption * thickness);  // Beer-Lambert
   vec3 refracted = mix(u_scatter_color, u_shallow_color, exp(-0.8 * thickness));
+  vec2 bed_xz = sheet.xz + t * v_ray.xz;
+  vec2 bed_footprint = fwidth(bed_xz);  // outside the branch: derivatives need every pixel
   if (transmittance.b > 0.004) {  // over deep water nothing shows through (most of the ocean)
-    vec3 bed = lit * ground_ripple(sheet.xz + t * v_ray.xz);
+    vec3 bed = lit * ground_ripple(bed_xz, bed_footprint);
     refracted = mix(refracted, bed, transmittance);
   }
 #endif
