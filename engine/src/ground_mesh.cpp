@@ -7,7 +7,8 @@
 namespace breakwave::engine::detail {
 
 void build_ground_mesh(std::span<const Vec2f> profile, float scale, std::span<const float> z_breaks,
-                       std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices) {
+                       std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices,
+                       std::span<const Vec2f> normals) {
   for (size_t k = 1; k < z_breaks.size(); ++k) {
     const float z0 = z_breaks[k - 1], z1 = z_breaks[k];
     for (size_t i = 1; i < profile.size(); ++i) {
@@ -16,12 +17,16 @@ void build_ground_mesh(std::span<const Vec2f> profile, float scale, std::span<co
       const float dx = x1 - x0, dy = y1 - y0;
       const float length = std::sqrt(dx * dx + dy * dy);
       if (!(length > 0.0f)) continue;
-      const float nx = -dy / length, ny = dx / length;
+      const Vec2f own{-dy / length, dx / length};
+      const auto at = [&](size_t p) {
+        return p < normals.size() && !(normals[p] == Vec2f{}) ? normals[p] : own;
+      };
+      const Vec2f n0 = at(i - 1), n1 = at(i);
       const auto base = static_cast<uint32_t>(vertices.size());
-      vertices.push_back({x0, y0, z0, nx, ny, 0.0f});
-      vertices.push_back({x1, y1, z0, nx, ny, 0.0f});
-      vertices.push_back({x1, y1, z1, nx, ny, 0.0f});
-      vertices.push_back({x0, y0, z1, nx, ny, 0.0f});
+      vertices.push_back({x0, y0, z0, n0.x, n0.y, 0.0f});
+      vertices.push_back({x1, y1, z0, n1.x, n1.y, 0.0f});
+      vertices.push_back({x1, y1, z1, n1.x, n1.y, 0.0f});
+      vertices.push_back({x0, y0, z1, n0.x, n0.y, 0.0f});
       for (uint32_t c : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(base + c);
     }
   }
@@ -33,6 +38,22 @@ void build_ground_mesh(std::span<const Vec2f> profile, float scale, float z_min,
   indices.clear();
   const float z[] = {z_min, z_max};
   build_ground_mesh(profile, scale, z, vertices, indices);
+}
+
+std::vector<Vec2f> smooth_normals(std::span<const Vec2f> profile, float dry_y) {
+  std::vector<Vec2f> out(profile.size());
+  const float kMinCosTurn = 0.866f;  // cos 30 degrees
+  for (size_t i = 1; i + 1 < profile.size(); ++i) {
+    const Vec2f a = profile[i - 1], p = profile[i], b = profile[i + 1];
+    const float ax = p.x - a.x, ay = p.y - a.y, bx = b.x - p.x, by = b.y - p.y;
+    const float la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
+    if (!(p.y > dry_y) || !(la > 0.0f) || !(lb > 0.0f)) continue;
+    if ((ax * bx + ay * by) < kMinCosTurn * la * lb) continue;  // a corner: keep it sharp
+    const float cx = ax + bx, cy = ay + by;                     // the chord a -> b
+    const float lc = std::sqrt(cx * cx + cy * cy);
+    out[i] = {-cy / lc, cx / lc};
+  }
+  return out;
 }
 
 std::vector<float> widening_breaks(float lo, float hi, float step, float reach, int inner) {

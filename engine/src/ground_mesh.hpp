@@ -19,8 +19,19 @@ struct GroundVertex {
 // z_breaks[k+1]], with the segment's own normal (so a wharf's wall and deck keep a sharp edge). The
 // normal is the profile tangent turned left: up for a floor running along +x, towards -x (the
 // water) for a wall rising at the shore end. Degenerate (zero-length) segments are skipped.
+// `normals`, when given (one per profile point, unit), replaces the segment's normal at the
+// points where it is not {0, 0} (smooth_normals).
 void build_ground_mesh(std::span<const Vec2f> profile, float scale, std::span<const float> z_breaks,
-                       std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices);
+                       std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices,
+                       std::span<const Vec2f> normals = {});
+
+// Shading normals for the profile's points: where the profile bends gently (by under 30
+// degrees) at a point above `dry_y`, the normal of the chord between its two neighbours (the
+// length-weighted mean of its segments' normals), so that a short steep piece between long
+// gentle ones (the beach's baked berm, lit from behind by the default sun: a dark strip) and
+// the dunes' facets read as one surface; {0, 0}, the segments' own normals, at corners (a
+// wharf's wall) and at or below dry_y, where the ocean pass shades the bed per segment.
+std::vector<Vec2f> smooth_normals(std::span<const Vec2f> profile, float dry_y);
 // The slab only: one z band [z_min, z_max], into emptied vectors.
 void build_ground_mesh(std::span<const Vec2f> profile, float scale, float z_min, float z_max,
                        std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices);

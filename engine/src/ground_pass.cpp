@@ -90,7 +90,16 @@ WorldGround build_world_ground(const GroundDesc& ground, float see_through) {
   const float sheet = sheet_level(ground);
   const float margin = std::min(see_through, ground.reach);
   const float near_x = ground.ocean_inner_x - margin;
-  const std::vector<Vec2f> bed = split_bed(world_bed(ground), sheet, near_x);
+  const std::vector<Vec2f> world = world_bed(ground);
+  const std::vector<Vec2f> bed = split_bed(world, sheet, near_x);
+  // Smooth shading on the dry shore (ground_mesh.hpp); the points split_bed added keep their
+  // segments' own normals.
+  const std::vector<Vec2f> smooth = smooth_normals(world, sheet);
+  std::vector<Vec2f> normals;
+  for (size_t i = 0, j = 0; i < bed.size(); ++i) {
+    const bool kept = j < world.size() && bed[i] == world[j];
+    normals.push_back(kept ? smooth[j++] : Vec2f{});
+  }
   // z bands that widen from the slab to the horizon (ground_mesh.hpp), cut where the
   // near region ends.
   std::vector<float> z =
@@ -107,7 +116,7 @@ WorldGround build_world_ground(const GroundDesc& ground, float see_through) {
       const bool wet = std::max(bed[i - 1].y, bed[i].y) <= sheet;
       GroundMesh& mesh = wet && !(near_z && bed[i].x > near_x) ? w.under_sheet : w.shown;
       build_ground_mesh(std::span(bed).subspan(i - 1, 2), 1.0f, std::span(z).subspan(k - 1, 2),
-                        mesh.vertices, mesh.indices);
+                        mesh.vertices, mesh.indices, std::span(normals).subspan(i - 1, 2));
     }
   }
   float wet_x = ground.ocean_inner_x;  // the footprint's end inland: where the bed leaves the sheet

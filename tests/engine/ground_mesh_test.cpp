@@ -31,6 +31,32 @@ TEST(GroundMesh, QuadPerSegmentWithOutwardNormals) {
   for (uint32_t i : idx) EXPECT_LT(i, v.size());
 }
 
+TEST(GroundMesh, SmoothNormalsBlendGentleBendsOnTheDryShoreOnly) {
+  // Under water a 1:5 beach, then above y = 0 a short 1:2 berm, a 1:10 face and a wharf-like wall.
+  const std::vector<Vec2f> p = {{-5, -2}, {0, -1}, {5, 0}, {6, 0.5f}, {16, 1.5f}, {16, 3}, {20, 3}};
+  const std::vector<Vec2f> n = smooth_normals(p, 0.0f);
+  ASSERT_EQ(n.size(), p.size());
+  EXPECT_EQ(n[0], Vec2f{});  // the ends
+  EXPECT_EQ(n[6], Vec2f{});
+  EXPECT_EQ(n[1], Vec2f{});  // under water (y <= 0): each segment its own, as the ocean shades it
+  EXPECT_EQ(n[2], Vec2f{});
+  // The berm's ends: the normal of the chord between the neighbours, so the berm is shaded
+  // between its neighbours' slopes, not as a steep face of its own.
+  EXPECT_NEAR(n[3].x, -(1.5f - 0.0f) / std::hypot(11.0f, 1.5f), 1e-5f);
+  EXPECT_NEAR(n[3].y, 11.0f / std::hypot(11.0f, 1.5f), 1e-5f);
+  EXPECT_EQ(n[4], Vec2f{});  // the wall's foot: a corner stays sharp
+  EXPECT_EQ(n[5], Vec2f{});
+  // The mesh takes them: the berm's quad has the chord normal at its top end, its own at the foot.
+  std::vector<GroundVertex> v;
+  std::vector<uint32_t> idx;
+  const float z[] = {0.0f, 1.0f};
+  build_ground_mesh(std::span(p).subspan(2, 2), 1.0f, z, v, idx, std::span(n).subspan(2, 2));
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_FLOAT_EQ(v[0].nx, -0.5f / std::hypot(1.0f, 0.5f));
+  EXPECT_FLOAT_EQ(v[1].nx, n[3].x);
+  EXPECT_FLOAT_EQ(v[2].ny, n[3].y);
+}
+
 TEST(GroundMesh, SkipsDegenerateSegmentsAndShortProfiles) {
   std::vector<GroundVertex> v;
   std::vector<uint32_t> idx;
