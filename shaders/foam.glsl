@@ -49,14 +49,14 @@ vec2 foam_mass(float amount, vec2 q, float pixel, float streak) {
   // Foam where the field is above a threshold that falls as the cover grows; the rim is
   // soft, at least a pixel wide (the field changes by about 1 per cell).
   float threshold = 0.92 - 0.7 * cover;
-  float soft = 0.07 + pixel;
+  float soft = 0.1 + pixel;
   float pattern = smoothstep(threshold - soft, threshold + soft, field);
   // Thicker foam is brighter: deep inside the mass and where the cover is high.
   float shade = 0.72 + 0.28 * clamp((field - threshold) * 4.0 + 0.3 * cover, 0.0, 1.0);
-  // The mean of the pattern, what a pixel covering many cells sees (fitted to the pattern's
-  // mean over many random cells, within 0.05 for every amount).
+  // The mean of the pattern, what a pixel covering many cells sees: a fit to the pattern's
+  // mean over many random cells, within 0.03 for every amount (scripts/foam-mean-fit.py).
   float far = smoothstep(0.3, 0.7, pixel);
-  float mean = 0.94 * smoothstep(0.2, 0.95, amount);
+  float mean = 0.93 * smoothstep(0.17, 0.92, amount);
   return vec2(mix(pattern, mean, far), mix(shade, 0.88, far));
 }
 
@@ -75,7 +75,7 @@ vec2 foam_cover(float amount, vec3 p, vec3 n) {
   vec2 q_steep = vec2(p.y, p.z) * u_foam_scale;
   float flat_share = smoothstep(0.5, 0.85, abs(n.y) / max(length(n.xy), 1e-4));
   return mix(foam_mass(amount, q_steep, length(fwidth(q_steep)), 0.85),
-             foam_mass(amount, q_flat, length(fwidth(q_flat)), 0.45), flat_share);
+             foam_mass(amount, q_flat, length(fwidth(q_flat)), 0.6), flat_share);
 }
 
 // Foam's own colour: bubbles scatter light many times, so foam is bright white from every
