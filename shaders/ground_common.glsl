@@ -14,14 +14,6 @@ vec3 ground_lit(vec3 n) {
   return u_ground_color * (ambient + u_sun_color * lambert * 0.9);
 }
 
-// A hash of a lattice cell without sin(): Dave Hoskins' "hash without sine" (hash12), as
-// foam.glsl's (the ground's programs do not include that file).
-float ground_hash(vec2 c) {
-  vec3 p = fract(vec3(c.xyx) * 0.1031);
-  p += dot(p, p.yzx + 33.33);
-  return fract((p.x + p.y) * p.z);
-}
-
 // A smooth periodic bump in [0, 1] of t (one per unit; flat where it wraps): a quartic, not
 // sin(), which on llvmpipe is a long polynomial per pixel.
 float ground_bump(float t) {
@@ -41,13 +33,16 @@ float ground_ripple(vec2 xz, vec2 footprint) {
   float bend = 0.18 * ground_bump(xz.y * 0.23) + 0.45 * ground_bump(xz.y * 0.071 + 0.37);
   float cycles = u_ripple_frequency * 0.15915494;  // per metre (1 / 2 pi)
   float phase = (xz.x + bend) * cycles;
-  float wave = abs(fract(phase) - 0.5) * 4.0 - 1.0;                 // triangle in [-1, 1]
+  float wave = abs(fract(phase) - 0.5) * 4.0 - 1.0;  // triangle in [-1, 1]
   float strength = 0.04 + 0.035 * ground_bump(xz.y * 0.13 + xz.x * 0.05);
   float ripple = strength * wave * (1.0 - smoothstep(0.2, 0.45, footprint.x * cycles));
   // Grain: a random brightness per centimetre, shown only where a grain is one to four
-  // pixels (smaller, it would shimmer; larger, it would show squares).
+  // pixels (smaller, it would shimmer; larger, it would show squares). The random value is
+  // Jimenez's interleaved gradient noise of the grain's cell, a few operations instead of a
+  // hash.
   float grain_pixel = 100.0 * length(footprint);
-  float grain = 0.06 * (ground_hash(floor(xz * 100.0)) - 0.5) * smoothstep(0.2, 0.35, grain_pixel) *
+  float noise = fract(52.9829189 * fract(dot(floor(xz * 100.0), vec2(0.06711056, 0.00583715))));
+  float grain = 0.06 * (noise - 0.5) * smoothstep(0.2, 0.35, grain_pixel) *
                 (1.0 - smoothstep(0.7, 1.0, grain_pixel));
   return 0.92 + ripple + grain;
 }
