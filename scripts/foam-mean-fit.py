@@ -45,8 +45,8 @@ print("amount  pattern_mean  shader_fit")
 for amount in [0.12, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]:
     total = 0.0
     for patches, field in samples:
-        cover = min(max((amount - 0.12) * (0.7 + 1.3 * patches), 0.0), 1.0)
+        cover = min(max((amount - 0.12) * (1.1 + 1.3 * patches), 0.0), 1.0)
         threshold = 0.92 - 0.7 * cover
         total += smoothstep(threshold - SOFT, threshold + SOFT, field)
-    fit = 0.93 * smoothstep(0.17, 0.92, amount)
+    fit = 0.96 * smoothstep(0.19, 0.73, amount)
     print(f"{amount:6.2f}  {total / len(samples):12.3f}  {fit:10.3f}")

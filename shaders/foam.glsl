@@ -37,7 +37,7 @@ vec2 foam_mass(float amount, vec2 q, float pixel, float streak) {
   float patches = foam_value_noise(q * 0.21 + 5.0);
   // None at or below the vertex foam kFoamShown (water_pass.cpp), where the triangles
   // switch to the variant without foam.
-  float cover = clamp((amount - 0.12) * (0.7 + 1.3 * patches), 0.0, 1.0);
+  float cover = clamp((amount - 0.12) * (1.1 + 1.3 * patches), 0.0, 1.0);
   vec2 w = q + vec2(2.4, 1.3) * (patches - 0.5);
   float body = foam_value_noise(w * vec2(streak, 1.0));
   // The second octave turned by about 37 degrees (so the two lattices do not line up) and
@@ -54,9 +54,9 @@ vec2 foam_mass(float amount, vec2 q, float pixel, float streak) {
   // Thicker foam is brighter: deep inside the mass and where the cover is high.
   float shade = 0.72 + 0.28 * clamp((field - threshold) * 4.0 + 0.3 * cover, 0.0, 1.0);
   // The mean of the pattern, what a pixel covering many cells sees: a fit to the pattern's
-  // mean over many random cells, within 0.03 for every amount (scripts/foam-mean-fit.py).
+  // mean over many random cells, within 0.04 for every amount (scripts/foam-mean-fit.py).
   float far = smoothstep(0.3, 0.7, pixel);
-  float mean = 0.93 * smoothstep(0.17, 0.92, amount);
+  float mean = 0.96 * smoothstep(0.19, 0.73, amount);
   return vec2(mix(pattern, mean, far), mix(shade, 0.88, far));
 }
 
