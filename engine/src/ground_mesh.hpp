@@ -32,6 +32,7 @@ void build_ground_mesh(std::span<const Vec2f> profile, float scale, std::span<co
 // the dunes' facets read as one surface; {0, 0}, the segments' own normals, at corners (a
 // wharf's wall) and at or below dry_y, where the ocean pass shades the bed per segment.
 std::vector<Vec2f> smooth_normals(std::span<const Vec2f> profile, float dry_y);
+
 // The slab only: one z band [z_min, z_max], into emptied vectors.
 void build_ground_mesh(std::span<const Vec2f> profile, float scale, float z_min, float z_max,
                        std::vector<GroundVertex>& vertices, std::vector<uint32_t>& indices);
