@@ -186,26 +186,32 @@ void WaterPass::upload(const FrameGeometry& geometry, const glm::vec3* eye) {
   const auto kind_of = [&](uint32_t i) {  // a bad index: drawn as given, fully shaded
     return i < vtx.size() ? vertex_kind_[i] : Kind::full;
   };
-  for (std::vector<uint32_t>& part : parts_) part.clear();
+  // A counting sort into one index list: each triangle's kind, the kinds' ranges back to back
+  // (plain first), then the triangles scattered into their ranges, each in draw order.
   const size_t triangles = idx.size() / 3;
+  triangle_kind_.resize(triangles);  // grows once, reused
+  std::array<uint32_t, kKinds> count{};
   for (size_t k = 0; k < triangles; ++k) {
     const size_t t = reverse ? triangles - 1 - k : k;  // whole triangles: the winding is kept
-    const uint32_t a = idx[3 * t], b = idx[3 * t + 1], c = idx[3 * t + 2];
-    const Kind kind = std::max({kind_of(a), kind_of(b), kind_of(c)});
-    std::vector<uint32_t>& to = parts_[static_cast<size_t>(kind)];
-    to.insert(to.end(), {a, b, c});
+    const Kind kind =
+        std::max({kind_of(idx[3 * t]), kind_of(idx[3 * t + 1]), kind_of(idx[3 * t + 2])});
+    triangle_kind_[k] = kind;
+    ++count[static_cast<size_t>(kind)];
   }
-  std::vector<uint32_t>& ordered = parts_[0];  // the plain part, then the others after it
-  for (int kind = 0; kind < kKinds; ++kind) {
-    part_end_[static_cast<size_t>(kind)] = static_cast<uint32_t>(ordered.size());
-    if (kind > 0) {
-      const std::vector<uint32_t>& part = parts_[static_cast<size_t>(kind)];
-      ordered.insert(ordered.end(), part.begin(), part.end());
-      part_end_[static_cast<size_t>(kind)] = static_cast<uint32_t>(ordered.size());
-    }
+  std::array<uint32_t, kKinds> at{};  // each kind's next triangle
+  for (size_t kind = 0, end = 0; kind < kKinds; ++kind) {
+    at[kind] = static_cast<uint32_t>(end);
+    end += count[kind];
+    part_end_[kind] = static_cast<uint32_t>(3 * end);
   }
-  mesh_.upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex), ordered.data(),
-               static_cast<uint32_t>(ordered.size()));
+  ordered_.resize(3 * triangles);
+  for (size_t k = 0; k < triangles; ++k) {
+    const size_t t = reverse ? triangles - 1 - k : k;
+    uint32_t* to = ordered_.data() + 3 * size_t(at[static_cast<size_t>(triangle_kind_[k])]++);
+    to[0] = idx[3 * t], to[1] = idx[3 * t + 1], to[2] = idx[3 * t + 2];
+  }
+  mesh_.upload(vtx.data(), vtx.size() * sizeof(SurfaceVertex), ordered_.data(),
+               static_cast<uint32_t>(ordered_.size()));
 }
 
 std::optional<ScreenRect> WaterPass::reads(const FrameContext& frame) const {

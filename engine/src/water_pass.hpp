@@ -54,7 +54,7 @@ class WaterPass {
           crest = -1, foam_scale = -1, ground = -1, ground_x = -1;
   };
   // Which terms a triangle's shading needs: none, the swash edge's, or also the foam's.
-  enum class Kind { plain, swash, full };
+  enum class Kind : uint8_t { plain, swash, full };
   static constexpr int kKinds = 3;
   Program& program(Kind kind, bool lean) {
     return programs_[static_cast<size_t>(kind)][lean ? 1 : 0];
@@ -75,9 +75,10 @@ class WaterPass {
   float refraction_scale_ = 0.0f;
   // The upload's triangles by kind (the plain part then holds all of them in draw order);
   // they grow once and are reused.
-  std::array<std::vector<uint32_t>, kKinds> parts_;
+  std::vector<uint32_t> ordered_;            // the upload's indices, by kind
   std::array<uint32_t, kKinds> part_end_{};  // where each kind's indices end in the upload
   std::vector<Kind> vertex_kind_;            // what each vertex's shading needs
+  std::vector<Kind> triangle_kind_;          // and each triangle's, in draw order
   float still_water_y_ = 0.0f, wave_height_ = 1.0f;
   // The ground profile as the shader has it (set_world), to find the swash film's triangles.
   float ground_height(float x) const;
