@@ -9,6 +9,14 @@
 
 namespace breakwave::engine::detail {
 
+// Enables vertex attribute `index` of the bound vertex array: `components` floats at byte
+// `offset` of each `stride`-byte vertex of the bound array buffer.
+inline void float_attribute(GLuint index, GLint components, size_t stride, size_t offset) {
+  glEnableVertexAttribArray(index);
+  glVertexAttribPointer(index, components, GL_FLOAT, GL_FALSE, static_cast<GLsizei>(stride),
+                        reinterpret_cast<void*>(offset));
+}
+
 class GrowingBuffer {
  public:
   explicit GrowingBuffer(GLenum target) : target_(target) { glGenBuffers(1, &id_); }

@@ -71,15 +71,10 @@ Status GroundPass::create(const RendererSettings& settings) {
   glUseProgram(0);
   see_through_ = see_through_distance(settings.water_absorption);
 
-  constexpr auto kStride = static_cast<GLsizei>(sizeof(GroundVertex));
   for (MeshBuffers* mesh : {&shown_, &under_sheet_}) {
     mesh->create();
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride,
-                          reinterpret_cast<void*>(offsetof(GroundVertex, px)));
-    glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
-                          reinterpret_cast<void*>(offsetof(GroundVertex, nx)));
+    float_attribute(0, 3, sizeof(GroundVertex), offsetof(GroundVertex, px));
+    float_attribute(1, 3, sizeof(GroundVertex), offsetof(GroundVertex, nx));
   }
   glBindVertexArray(0);
   return Status::Ok();

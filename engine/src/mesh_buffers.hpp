@@ -20,7 +20,7 @@ class MeshBuffers {
   MeshBuffers& operator=(const MeshBuffers&) = delete;
 
   // Makes the buffers and leaves the vertex array bound with both buffers attached, for the
-  // caller's glVertexAttribPointer calls; unbind it after.
+  // caller's float_attribute calls; unbind it after.
   void create() {
     vertices_.emplace(GL_ARRAY_BUFFER);
     indices_.emplace(GL_ELEMENT_ARRAY_BUFFER);

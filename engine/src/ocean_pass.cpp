@@ -89,16 +89,9 @@ Status OceanPass::create(const RendererSettings& s) {
   glUseProgram(0);
 
   mesh_.create();
-  constexpr auto kStride = static_cast<GLsizei>(sizeof(OceanVertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(OceanVertex, px)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(OceanVertex, depth)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(OceanVertex, x_lo)));
+  float_attribute(0, 3, sizeof(OceanVertex), offsetof(OceanVertex, px));
+  float_attribute(1, 2, sizeof(OceanVertex), offsetof(OceanVertex, depth));
+  float_attribute(2, 4, sizeof(OceanVertex), offsetof(OceanVertex, x_lo));
   glBindVertexArray(0);
   see_through_ = see_through_distance(s.water_absorption);
   return Status::Ok();

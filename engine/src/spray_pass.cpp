@@ -27,13 +27,8 @@ Status SprayPass::create(const RendererSettings& settings) {
   glGenVertexArrays(1, &vao_);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, buffer_->id());
-  constexpr auto kStride = static_cast<GLsizei>(sizeof(SpraySprite));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 4, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(SpraySprite, x)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(SpraySprite, r)));
+  float_attribute(0, 4, sizeof(SpraySprite), offsetof(SpraySprite, x));
+  float_attribute(1, 4, sizeof(SpraySprite), offsetof(SpraySprite, r));
   glBindVertexArray(0);
   return Status::Ok();
 }

@@ -85,16 +85,9 @@ Status WaterPass::create(const RendererSettings& s) {
 }
 
 void bind_surface_vertex_layout() {
-  constexpr auto kStride = static_cast<GLsizei>(sizeof(SurfaceVertex));
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(SurfaceVertex, px)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(SurfaceVertex, nx)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, kStride,
-                        reinterpret_cast<void*>(offsetof(SurfaceVertex, foam)));
+  float_attribute(0, 3, sizeof(SurfaceVertex), offsetof(SurfaceVertex, px));
+  float_attribute(1, 3, sizeof(SurfaceVertex), offsetof(SurfaceVertex, nx));
+  float_attribute(2, 1, sizeof(SurfaceVertex), offsetof(SurfaceVertex, foam));
 }
 
 void WaterPass::set_world(const GroundDesc& ground) {

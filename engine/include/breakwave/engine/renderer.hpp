@@ -48,7 +48,7 @@ struct RendererSettings {
   glm::vec3 water_scatter_color{0.02f, 0.18f, 0.24f};  // deep water
   glm::vec3 water_shallow_color{0.10f, 0.42f, 0.40f};  // thin water: shallows, the lit lip
   float refraction_scale = 0.06f;
-  float glint_power = 600.0f;  // the sun glint's Phong exponent (>> 1: sky_common.glsl)
+  float glint_power = 600.0f;    // the sun glint's Phong exponent (>> 1: sky_common.glsl)
   float max_point_size = 48.0f;  // [px]
 };
 
