@@ -30,6 +30,12 @@ uint32_t remainder(uint64_t hi, uint64_t lo, uint32_t m) {
   return uint32_t(((r << 32) | (lo & 0xffffffffu)) % m);
 }
 
+// Whole frames of a position: the position >> kPositionBits, as (hi, lo) halves.
+uint64_t frames_hi(uint64_t hi) { return hi >> kPositionBits; }
+uint64_t frames_lo(uint64_t hi, uint64_t lo) {
+  return (hi << (64 - kPositionBits)) | (lo >> kPositionBits);
+}
+
 }  // namespace
 
 uint32_t noise_rows_for(uint32_t lines, uint32_t dk) {
@@ -139,8 +145,7 @@ LineSampler::Position LineSampler::position(uint32_t k, uint64_t i) const {
 
 uint32_t LineSampler::frame_of(Position p) const {
   // (p >> kPositionBits) mod F: whole frames, wrapped into the segment.
-  return remainder(p.hi >> kPositionBits, (p.hi << (64 - kPositionBits)) | (p.lo >> kPositionBits),
-                   settings_.frames);
+  return remainder(frames_hi(p.hi), frames_lo(p.hi, p.lo), settings_.frames);
 }
 
 void LineSampler::set_tick(uint64_t tick) {
@@ -153,8 +158,8 @@ uint32_t LineSampler::frame_at(uint32_t k, uint64_t tick) const {
 }
 
 int64_t LineSampler::steps(uint32_t k) const {
-  const Position p = position(k, tick_);  // whole frames, the low 64 bits of them
-  return int64_t((p.hi << (64 - kPositionBits)) | (p.lo >> kPositionBits));
+  const Position p = position(k, tick_);
+  return int64_t(frames_lo(p.hi, p.lo));  // whole frames, the low 64 bits of them
 }
 
 double LineSampler::carry(uint32_t k) const {

@@ -186,20 +186,18 @@ Result<SpraySystem> SpraySystem::create(const SpraySettings& settings, const Ass
     const double ticks_per_second = placement.time_scale / placement.tick_seconds;
     s.history_ticks_ =
         std::min(s.history_ticks_, uint32_t(std::ceil(double(oldest) * ticks_per_second)) + 1);
+    if (s.sources_.empty()) return s;  // no births: no flights, no records
+    if (F >= (size_t(1) << 28))
+      return Status(StatusCode::invalid_argument,
+                    "spray: the asset has too many stored frames (at most 2^28)");
     const double asset_per_tick = placement.tick_seconds / placement.time_scale;
-    s.flights_.reserve(s.sources_.empty() ? 0 : s.history_ticks_);
-    for (uint32_t i = 0; i < s.history_ticks_ && !s.sources_.empty(); ++i)
+    s.flights_.reserve(s.history_ticks_);
+    for (uint32_t i = 0; i < s.history_ticks_; ++i)
       s.flights_.push_back(flight(float(double(i) * asset_per_tick), settings.drag));
-    if (!s.sources_.empty()) {
-      if (F >= (size_t(1) << 28))
-        return Status(StatusCode::invalid_argument,
-                      "spray: the asset has too many stored frames (at most 2^28)");
-      s.passings_.resize(size_t(lines) * s.history_ticks_);
-      s.head_tick_.resize(lines);
-      s.head_frame_.resize(lines);
-      s.head_slot_.resize(lines);
-      s.recorded_.assign(lines, 0);
-    }
+    s.passings_.resize(size_t(lines) * s.history_ticks_);
+    s.head_tick_.assign(lines, kNoRecord);
+    s.head_frame_.resize(lines);
+    s.head_slot_.resize(lines);
     return s;
   } catch (const std::bad_alloc&) {
     return Status(StatusCode::out_of_memory, "out of memory creating spray sources");
@@ -239,9 +237,10 @@ void SpraySystem::record(const LineSampler& sampler, uint32_t line, uint64_t tic
   const uint32_t H = history_ticks_, F = sampler.settings().frames;
   const uint64_t start = tick > H ? tick - H : 0;
   uint32_t* ring = passings_.data() + size_t(line) * H;
-  // A record that ends after `tick` or before the window's start is of no use: walk afresh.
+  // A record that ends after `tick` (or none: kNoRecord) or before the window's start is of
+  // no use: walk afresh.
   uint64_t at = head_tick_[line];
-  const bool fresh = !recorded_[line] || at > tick || at < start;
+  const bool fresh = at > tick || at < start;
   if (fresh) at = start;
   uint32_t from = head_frame_[line], slot = fresh ? uint32_t(at % H) : head_slot_[line];
   const auto note = [&](uint32_t to) {  // the tick after `from`'s passes the frames up to `to`
@@ -264,7 +263,6 @@ void SpraySystem::record(const LineSampler& sampler, uint32_t line, uint64_t tic
   head_tick_[line] = tick;
   head_frame_[line] = from;
   head_slot_[line] = slot;
-  recorded_[line] = 1;
 }
 
 template <class Visit>

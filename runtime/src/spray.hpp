@@ -48,8 +48,8 @@ float sprite_max_age(const SpraySettings& s, float y, float vy, float still_wate
 // playback seconds per asset second, tick_seconds per tick). history_ticks() is at most this.
 uint32_t spray_window_ticks(const SpraySettings& s, double time_scale, double tick_seconds);
 // Bytes a line's record of passings and its hash take (SpraySystem: 4 a tick of the window, the
-// head's tick, frame and slot, a flag, the line's hash), at most.
-constexpr uint64_t spray_record_bytes(uint64_t window_ticks) { return 4 * window_ticks + 25; }
+// head's tick, frame and slot, the line's hash), at most.
+constexpr uint64_t spray_record_bytes(uint64_t window_ticks) { return 4 * window_ticks + 24; }
 
 // The most stored frames a line may pass in one tick that still give births (a faster line
 // skips the births of the rest: it shows them too briefly to matter).
@@ -153,11 +153,12 @@ class SpraySystem {
   // Each line's record: tick i of line k at passings_[k x history_ticks_ + i mod history_ticks_],
   // (the last stored frame it passed << 4 | how many, up to kMaxBirthFramesPerTick) when that
   // gives births, else 0, for the ticks after the window's start up to head_tick_[k], when the
-  // line was at stored frame head_frame_[k] (in slot head_slot_[k]: no division a build).
+  // line was at stored frame head_frame_[k] (in slot head_slot_[k]: no division a build);
+  // head_tick_[k] is kNoRecord before the line's first record.
+  static constexpr uint64_t kNoRecord = UINT64_MAX;
   std::vector<uint32_t> passings_;
   std::vector<uint64_t> head_tick_;
   std::vector<uint32_t> head_frame_, head_slot_;
-  std::vector<uint8_t> recorded_;  // per line: whether its head and passings are set
 };
 
 }  // namespace breakwave

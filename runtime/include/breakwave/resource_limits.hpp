@@ -25,13 +25,15 @@ struct ResourceLimits {
 // alone, in bytes: an upper bound on all they ask for (allocation_test checks it):
 //   outlines  80 T + 32 F                T outline vertices in all F frames (x, y, foam; growth)
 //   scratch   (192 + 24 n + 52 n) V + 48 M + 64 n  per-build buffers, output mesh, worker scratch
-//   spray     4 S sizeof(Source) + 4 n + 4 (F + 1)  the spray's sources (stateless: no per-line
-//                                                  emitter state), thresholds, frame index
+//   spray     4 S sizeof(Source) + (28 + 4 W) n + 4 (F + 1) + 20 W  the spray's sources
+//             (stateless: no per-line emitter state), thresholds, each line's record of births
+//             over the W ticks of its window, the frame index, the flights by age
 //   noise     12 K (L + 1) + 272 L + 36 n          the line sampler's table (K rows, length L)
 //   queries   4 min(4 V F, 2^24) + 40 n            the water queries' height grids
 //   sprites   44 (max_sprites + max(max_sprites, min(8 max_sprites, 64 n), 8 n))  scratch, output
-// with n lines, V the largest outline of a frame, M the largest splash count of a frame and S
-// the splash particles of all frames (create_budget.cpp has each term's reason).
+// with n lines, V the largest outline of a frame, M the largest splash count of a frame, S
+// the splash particles of all frames and W the spray's longest lifespan in ticks
+// (create_budget.cpp has each term's reason).
 struct CreateCost {
   uint64_t line_vertices = 0;  // n V
   uint64_t outline_bytes = 0, build_bytes = 0, spray_bytes = 0, noise_bytes = 0, sprite_bytes = 0,
