@@ -13,6 +13,8 @@ struct FrameContext {
   glm::vec3 sun{0.0f, 1.0f, 0.0f};  // unit, towards the sun
   int width = 1, height = 1;
   float near_plane = 0.05f, far_plane = 500.0f;
+  // The camera's unit view direction (the view matrix's third row is -forward).
+  glm::vec3 forward() const { return {-view[0][2], -view[1][2], -view[2][2]}; }
 };
 
 // The screen rectangle of the world box [lo, hi]: pixels x0 <= x < x1, y0 <= y < y1 (GL's

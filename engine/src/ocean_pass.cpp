@@ -128,8 +128,7 @@ void OceanPass::use(const Program& p, const FrameContext& frame) const {
   glUseProgram(p.id);
   glUniformMatrix4fv(p.view_proj, 1, GL_FALSE, glm::value_ptr(frame.view_proj));
   glUniform3fv(p.eye, 1, glm::value_ptr(frame.eye));
-  // The view matrix's third row is the camera's -forward.
-  const glm::vec3 forward(-frame.view[0][2], -frame.view[1][2], -frame.view[2][2]);
+  const glm::vec3 forward = frame.forward();
   glUniform3fv(p.forward, 1, glm::value_ptr(forward));
 }
 
@@ -146,7 +145,7 @@ void OceanPass::draw(const FrameContext& frame, const RenderToggles& toggles) co
   // depth (view depth is linear: least at a corner). Where that is past the see-through
   // distance, the bed and the shallows' colour do not show (under 1/256): the lean
   // program's deep-water colour is the same picture.
-  const glm::vec3 forward(-frame.view[0][2], -frame.view[1][2], -frame.view[2][2]);
+  const glm::vec3 forward = frame.forward();
   const float base = forward.y * sheet_ - glm::dot(frame.eye, forward);
   for (int k = 0; k < 2; ++k) {
     counts_[k].clear();
